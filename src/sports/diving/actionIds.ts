@@ -1,0 +1,17 @@
+/** The twelve diving actions of the thesis's table B.1, by the id a motion document uses. */
+export const DIVING_ACTION_IDS = [
+  'stand-forward',
+  'stand-backward',
+  'crouch-arms-up',
+  'crouch-arms-down',
+  'takeoff-forward',
+  'takeoff-backward',
+  'pike',
+  'open-pike',
+  'tuck',
+  'twist',
+  'lateral-extend',
+  'straight-extend',
+] as const;
+
+export type DivingActionId = (typeof DIVING_ACTION_IDS)[number];
