@@ -1,0 +1,214 @@
+/**
+ * Builds a character from its table: welds the table's parts into links (mass, centre of mass and
+ * inertia combined by the parallel-axis theorem), mirrors the left side into the right, gives each
+ * body its principal frame at its centre of mass with the inertia of the table (never cannon's
+ * bounding-box guess, physics notes 2), and joins the links with our joints.
+ */
+import { Body, Box, Quaternion, Sphere, Vec3 } from 'cannon-es';
+import { Joint } from '../joints/joint';
+import { updateBallRows } from '../joints/ball';
+import { updateUniversalRows } from '../joints/universal';
+import { updateHingeRows } from '../joints/hinge';
+import { composeRotation, type Axis, type Vec3Tuple } from '../rotation';
+import type { CharacterTable, LinkSpec, MassPart, Phase } from './table';
+
+/** Collision groups: the character touches only the environment, never itself (thesis 5.1). */
+export const GROUP_ENVIRONMENT = 1;
+export const GROUP_CHARACTER = 2;
+
+const UPDATERS = { ball: updateBallRows, universal: updateUniversalRows, hinge: updateHingeRows } as const;
+
+export interface Link {
+  readonly name: string;
+  readonly body: Body;
+  readonly mass: number;
+  /** centre of mass in the table frame (m) */
+  readonly com: Vec3Tuple;
+  /** principal inertia about the centre of mass (kg m^2) */
+  readonly inertia: Vec3Tuple;
+  /** half extents of the link's shapes' bounding box in its own frame (m) */
+  readonly halfExtents: Vec3Tuple;
+}
+
+/** One degree of freedom, addressed as "hipL.x". */
+export interface Dof {
+  readonly name: string;
+  readonly joint: Joint;
+  readonly index: number;
+  readonly axis: Axis;
+  /** +1, or -1 where mirroring turns the rotation round (y and z on the right side) */
+  readonly sign: number;
+  readonly gains: Readonly<Record<Phase, { kp: number; kd: number }>>;
+}
+
+export interface Character {
+  readonly table: CharacterTable;
+  readonly links: readonly Link[];
+  readonly joints: readonly Joint[];
+  readonly dofs: readonly Dof[];
+  readonly linkByName: ReadonlyMap<string, Link>;
+  readonly dofByName: ReadonlyMap<string, Dof>;
+  readonly totalMass: number;
+}
+
+const mirror = (v: Vec3Tuple, right: boolean): Vec3Tuple => (right ? [-v[0], v[1], v[2]] : v);
+
+/** Mass, centre of mass and inertia about it of welded parts whose principal axes are the table's. */
+export function combineParts(parts: readonly MassPart[]): {
+  mass: number;
+  com: Vec3Tuple;
+  inertia: Vec3Tuple;
+} {
+  const mass = parts.reduce((s, p) => s + p.mass, 0);
+  const com = [0, 1, 2].map(
+    (k) => parts.reduce((s, p) => s + p.mass * p.com[k], 0) / mass,
+  ) as unknown as Vec3Tuple;
+  const inertia = [0, 1, 2].map((k) =>
+    parts.reduce((s, p) => {
+      const d = p.com.map((c, i) => c - com[i]);
+      const perp = d.reduce((q, di, i) => (i === k ? q : q + di * di), 0);
+      return s + p.inertia[k] + p.mass * perp;
+    }, 0),
+  ) as unknown as Vec3Tuple;
+  // Off-diagonal products vanish when the parts are offset along one axis only (neck+head along y,
+  // forearm+hand along x); the builder asserts it rather than silently dropping them.
+  for (let i = 0; i < 3; i++)
+    for (let j = i + 1; j < 3; j++) {
+      const product = parts.reduce((s, p) => s + p.mass * (p.com[i] - com[i]) * (p.com[j] - com[j]), 0);
+      if (Math.abs(product) > 1e-9) throw new Error(`welded parts give a non-principal inertia (I${i}${j})`);
+    }
+  return { mass, com, inertia };
+}
+
+function makeLink(spec: LinkSpec, right: boolean): Link {
+  const parts = spec.parts.map((p) => ({ ...p, com: mirror(p.com, right) }));
+  const { mass, com, inertia } = combineParts(parts);
+  const body = new Body({ mass, linearDamping: 0, angularDamping: 0 });
+  body.collisionFilterGroup = GROUP_CHARACTER;
+  body.collisionFilterMask = GROUP_ENVIRONMENT;
+  const lo = [Infinity, Infinity, Infinity];
+  const hi = [-Infinity, -Infinity, -Infinity];
+  for (const shape of spec.shapes) {
+    const c = mirror(shape.center, right);
+    const offset = new Vec3(c[0] - com[0], c[1] - com[1], c[2] - com[2]);
+    const half = shape.kind === 'box' ? shape.halfExtents : [shape.radius, shape.radius, shape.radius];
+    body.addShape(
+      shape.kind === 'box' ? new Box(new Vec3(half[0], half[1], half[2])) : new Sphere(shape.radius),
+      offset,
+    );
+    const o = [offset.x, offset.y, offset.z];
+    for (let k = 0; k < 3; k++) {
+      lo[k] = Math.min(lo[k], o[k] - half[k]);
+      hi[k] = Math.max(hi[k], o[k] + half[k]);
+    }
+  }
+  body.inertia.set(inertia[0], inertia[1], inertia[2]);
+  body.invInertia.set(1 / inertia[0], 1 / inertia[1], 1 / inertia[2]);
+  body.updateInertiaWorld(true);
+  const halfExtents = [0, 1, 2].map((k) =>
+    Math.max(Math.abs(lo[k]), Math.abs(hi[k])),
+  ) as unknown as Vec3Tuple;
+  return {
+    name: spec.sided ? spec.name + (right ? 'R' : 'L') : spec.name,
+    body,
+    mass,
+    com,
+    inertia,
+    halfExtents,
+  };
+}
+
+export function buildCharacter(table: CharacterTable, h: number): Character {
+  const links: Link[] = [];
+  for (const spec of table.links) {
+    if (spec.sided) links.push(makeLink(spec, false), makeLink(spec, true));
+    else links.push(makeLink(spec, false));
+  }
+  const linkByName = new Map(links.map((l) => [l.name, l]));
+  const joints: Joint[] = [];
+  const dofs: Dof[] = [];
+  for (const spec of table.joints) {
+    for (const right of spec.sided ? [false, true] : [false]) {
+      const side = spec.sided ? (right ? 'R' : 'L') : '';
+      const resolve = (name: string): Link => {
+        const link = linkByName.get(name) ?? linkByName.get(name + side);
+        if (!link) throw new Error(`joint ${spec.name}: no link ${name}`);
+        return link;
+      };
+      const parent = resolve(spec.parent);
+      const child = resolve(spec.child);
+      const at = mirror(spec.location, right);
+      const pivot = (l: Link) => new Vec3(at[0] - l.com[0], at[1] - l.com[1], at[2] - l.com[2]);
+      const axes = spec.dofs.map((d) => d.axis);
+      const kind = axes.length === 3 ? 'ball' : axes.length === 2 ? 'universal' : 'hinge';
+      const joint = new Joint(
+        spec.name + side,
+        parent.body,
+        child.body,
+        pivot(parent),
+        pivot(child),
+        axes,
+        UPDATERS[kind],
+        h,
+      );
+      joints.push(joint);
+      spec.dofs.forEach((d, index) => {
+        const sign = right && d.axis !== 'x' ? -1 : 1;
+        dofs.push({ name: `${joint.name}.${d.axis}`, joint, index, axis: d.axis, sign, gains: d.gains });
+      });
+    }
+  }
+  const totalMass = links.reduce((s, l) => s + l.mass, 0);
+  return {
+    table,
+    links,
+    joints,
+    dofs,
+    linkByName,
+    dofByName: new Map(dofs.map((d) => [d.name, d])),
+    totalMass,
+  };
+}
+
+/** Joint coordinates by dof name ("hipL.x"), anatomical: the same number bends both sides alike (rad). */
+export type PoseAngles = Readonly<Record<string, number>>;
+
+const qRel = new Quaternion();
+const tmp = new Vec3();
+
+/**
+ * Places every body by forward kinematics: the root at `position` with `orientation`, each joint at
+ * the given angles (missing ones 0), all velocities zero.
+ */
+export function placeCharacter(
+  character: Character,
+  position: Vec3,
+  orientation: Quaternion,
+  angles: PoseAngles,
+): void {
+  const root = character.linkByName.get(character.table.root)!;
+  root.body.position.copy(position);
+  root.body.quaternion.copy(orientation);
+  const jointAngles = new Float64Array(3);
+  for (const joint of character.joints) {
+    const parent = joint.parent;
+    const child = joint.child;
+    for (let i = 0; i < joint.dofAxes.length; i++) {
+      const dof = character.dofByName.get(`${joint.name}.${joint.dofAxes[i]}`)!;
+      jointAngles[i] = dof.sign * (angles[dof.name] ?? 0);
+    }
+    composeRotation(qRel, joint.dofAxes, jointAngles);
+    parent.quaternion.mult(qRel, child.quaternion);
+    // the joint's pivot is the same world point seen from either body
+    parent.quaternion.vmult(joint.pivotA, tmp);
+    parent.position.vadd(tmp, child.position);
+    child.quaternion.vmult(joint.pivotB, tmp);
+    child.position.vsub(tmp, child.position);
+  }
+  for (const link of character.links) {
+    link.body.velocity.setZero();
+    link.body.angularVelocity.setZero();
+    link.body.updateInertiaWorld(true);
+    link.body.aabbNeedsUpdate = true;
+  }
+}

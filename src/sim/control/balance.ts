@@ -1,0 +1,126 @@
+/**
+ * Balance while standing and crouching (thesis 4.2.2). Sagittal: the ankles act as an inverted
+ * pendulum toward a target lean of the centre of mass over the ankles; the ankle target is set so
+ * the PD row's error is the lean error itself. Lateral: a spring-damper on the centre of mass's
+ * offset from midway between the feet, acting through the hips (standing) or the knees (crouched).
+ */
+import { Vec3 } from 'cannon-es';
+import type { Character, Dof } from '../character/build';
+import { centerOfMass } from '../character/measure';
+import { GRAVITY } from '../world';
+import type { PoseController } from './pose';
+
+export type LateralStrategy = 'hip' | 'knee';
+
+export interface BalanceSettings {
+  /** target lean of the COM over the ankles, forward positive (rad); null: no sagittal control */
+  lean: number | null;
+  lateral: LateralStrategy | null;
+}
+
+/** rad of joint target per m of COM offset, and per m/s of COM speed */
+export const LATERAL_STIFFNESS = 3;
+/**
+ * s: lean-rate feedback added to the lean error. The ankle's own damping acts on the ankle angle,
+ * which the bending knees and hips decouple from the lean; without this the sway grows.
+ */
+export const LEAN_DAMPING = 0.2;
+export const LATERAL_DAMPING = 0.6;
+
+/** Names of the dofs balance drives, for one character. */
+export interface BalanceDofs {
+  anklesPitch: readonly [string, string];
+  hipsRoll: readonly [string, string];
+  kneesPitch: readonly [string, string];
+  feet: readonly [string, string];
+}
+
+export class BalanceController {
+  settings: BalanceSettings = { lean: null, lateral: null };
+  private readonly ankles: Dof[];
+  private readonly hips: Dof[];
+  private readonly knees: Dof[];
+  private readonly feet: Character['links'][number][];
+  private readonly com = new Vec3();
+  private readonly comVel = new Vec3();
+  private readonly forward = new Vec3();
+  private readonly left = new Vec3();
+  private readonly mid = new Vec3();
+  private readonly tmp = new Vec3();
+
+  constructor(
+    private readonly character: Character,
+    private readonly pose: PoseController,
+    names: BalanceDofs,
+  ) {
+    const dof = (n: string) => character.dofByName.get(n) ?? fail(n);
+    this.ankles = names.anklesPitch.map(dof);
+    this.hips = names.hipsRoll.map(dof);
+    this.knees = names.kneesPitch.map(dof);
+    this.feet = names.feet.map((n) => character.linkByName.get(n) ?? fail(n));
+  }
+
+  /** Lean of the COM over the ankles, forward positive (rad), and the lateral offset (m) and speed. */
+  measure(): { lean: number; leanRate: number; along: number; lateral: number; lateralSpeed: number } {
+    centerOfMass(this.character, this.com, this.comVel);
+    const f = this.forward.set(0, 0, 0);
+    const m = this.mid.set(0, 0, 0);
+    for (const foot of this.feet) {
+      foot.body.quaternion.vmult(Z, this.tmp);
+      f.vadd(this.tmp, f);
+    }
+    for (const ankle of this.ankles) {
+      ankle.joint.parent.pointToWorldFrame(ankle.joint.pivotA, this.tmp);
+      m.vadd(this.tmp, m);
+    }
+    m.scale(0.5, m);
+    f.y = 0;
+    f.normalize();
+    Y.cross(f, this.left);
+    this.com.vsub(m, this.tmp);
+    const along = this.tmp.dot(f);
+    const up = this.tmp.y;
+    const lean = Math.atan2(along, up);
+    const leanRate = (this.comVel.dot(f) * up - this.comVel.y * along) / (along * along + up * up);
+    return {
+      lean,
+      leanRate,
+      along,
+      lateral: this.tmp.dot(this.left),
+      lateralSpeed: this.comVel.dot(this.left),
+    };
+  }
+
+  beforeStep(time: number): void {
+    const offsets = this.pose.offsets;
+    offsets.fill(0);
+    const { lean: targetLean, lateral: strategy } = this.settings;
+    if (targetLean === null && strategy === null) return;
+    const state = this.measure();
+    if (targetLean !== null) {
+      // gravity's torque about the ankles, shared by both, is fed forward so the lean settles on target
+      const kp = this.ankles.reduce((sum, a) => sum + a.gains[this.pose.phase].kp, 0);
+      const gravity = (this.character.totalMass * GRAVITY * state.along) / kp;
+      const error = state.lean - targetLean + LEAN_DAMPING * state.leanRate + gravity;
+      for (const ankle of this.ankles) {
+        const i = this.character.dofs.indexOf(ankle);
+        ankle.joint.measure();
+        const current = ankle.sign * ankle.joint.angles[ankle.index];
+        offsets[i] = current + error - this.pose.target(i, time);
+      }
+    }
+    if (strategy !== null) {
+      const push = LATERAL_STIFFNESS * state.lateral + LATERAL_DAMPING * state.lateralSpeed;
+      const [l, r] = strategy === 'hip' ? this.hips : this.knees;
+      offsets[this.character.dofs.indexOf(l)] += push;
+      offsets[this.character.dofs.indexOf(r)] -= push;
+    }
+  }
+}
+
+const Z = new Vec3(0, 0, 1);
+const Y = new Vec3(0, 1, 0);
+
+function fail(name: string): never {
+  throw new Error(`balance: no ${name} in the character`);
+}

@@ -1,0 +1,31 @@
+/**
+ * Hinge joint (1 DOF: ankle): the child turns about axis u of the parent. Two hard rows keep the
+ * child's other two axes perpendicular to u; one PD row acts about u.
+ */
+import { NEXT, relativeRotation, UNIT } from '../rotation';
+import { scratch, wrapAngle, type Joint } from './joint';
+
+export function updateHingeRows(joint: Joint): void {
+  const { rel, a: uWorld, b: other, c: tmp } = scratch;
+  const u = joint.dofAxes[0];
+  const [v, w] = NEXT[u];
+  const qp = joint.parent.quaternion;
+  const qc = joint.child.quaternion;
+  relativeRotation(qp, qc, rel);
+  rel.vmult(UNIT[v], tmp);
+  const angle = Math.atan2(tmp.dot(UNIT[w]), tmp.dot(UNIT[v]));
+  joint.angles[0] = angle;
+
+  qp.vmult(UNIT[u], uWorld);
+  const row = joint.pdRows[0];
+  row.setAxisVec(uWorld);
+  row.g = wrapAngle(angle - joint.targets[0]);
+
+  for (let i = 0; i < 2; i++) {
+    qc.vmult(UNIT[i === 0 ? v : w], other);
+    other.cross(uWorld, tmp);
+    const lock = joint.lockRows[i];
+    lock.setAxisVec(tmp);
+    lock.g = uWorld.dot(other);
+  }
+}

@@ -1,0 +1,106 @@
+/**
+ * An articulated joint: a ball-and-socket point constraint plus three angular rows, some of them
+ * PD rows for the joint's degrees of freedom and the rest hard locks for the missing ones. The kind
+ * (ball: 3 DOF, universal: 2, hinge: 1) decides how the rows' axes and violations are computed;
+ * each kind lives in its own file with the same stage: `updateRows(joint)` once per step, after the
+ * narrowphase and before the solve (cannon calls Constraint.update() there).
+ */
+import { Body, Constraint, PointToPointConstraint, Quaternion, Vec3 } from 'cannon-es';
+import { AngularRow, HARD_ROW_RELAXATION, HARD_ROW_STIFFNESS } from '../rows';
+import type { Axis } from '../rotation';
+
+export type JointKind = 'ball' | 'universal' | 'hinge';
+
+export const KIND_BY_DOF_COUNT: Readonly<Record<number, JointKind>> = {
+  1: 'hinge',
+  2: 'universal',
+  3: 'ball',
+};
+
+export class Joint extends Constraint {
+  readonly kind: JointKind;
+  readonly parent: Body;
+  readonly child: Body;
+  /** the joint's rotation axes, in composition order (a parent-frame turn first) */
+  readonly dofAxes: readonly Axis[];
+  /** one PD row per degree of freedom, in dofAxes order */
+  readonly pdRows: AngularRow[];
+  /** 3 - dof count hard rows */
+  readonly lockRows: AngularRow[];
+  /** target joint coordinates (rad), set by the controller before each step */
+  readonly targets: Float64Array;
+  /** measured joint coordinates (rad) at the last update */
+  readonly angles: Float64Array;
+  /** the pivot in each body's frame (m) */
+  readonly pivotA: Vec3;
+  readonly pivotB: Vec3;
+  private readonly point: PointToPointConstraint;
+  private readonly updater: (joint: Joint) => void;
+
+  constructor(
+    readonly name: string,
+    parent: Body,
+    child: Body,
+    pivotInParent: Vec3,
+    pivotInChild: Vec3,
+    dofAxes: readonly Axis[],
+    updater: (joint: Joint) => void,
+    h: number,
+  ) {
+    super(parent, child, { collideConnected: false, wakeUpBodies: false });
+    this.parent = parent;
+    this.child = child;
+    this.kind = KIND_BY_DOF_COUNT[dofAxes.length];
+    this.dofAxes = dofAxes;
+    this.updater = updater;
+    this.pivotA = pivotInParent.clone();
+    this.pivotB = pivotInChild.clone();
+    this.point = new PointToPointConstraint(parent, pivotInParent, child, pivotInChild, 1e9);
+    for (const eq of this.point.equations) {
+      eq.setSpookParams(HARD_ROW_STIFFNESS, HARD_ROW_RELAXATION, h);
+    }
+    this.pdRows = dofAxes.map(() => new AngularRow(parent, child));
+    this.lockRows = Array.from({ length: 3 - dofAxes.length }, () => {
+      const row = new AngularRow(parent, child);
+      row.makeHard(h);
+      return row;
+    });
+    this.targets = new Float64Array(dofAxes.length);
+    this.angles = new Float64Array(dofAxes.length);
+    this.equations.push(...this.point.equations, ...this.pdRows, ...this.lockRows);
+  }
+
+  /** Sets PD gains of one degree of freedom; |tau| <= tauMax (N m). */
+  setGains(dof: number, kp: number, kd: number, tauMax: number, h: number): void {
+    this.pdRows[dof].makePd(kp, kd, tauMax, h);
+  }
+
+  /** Measures the joint's angles from the bodies as they are now (rows are set as a side effect). */
+  measure(): void {
+    this.updater(this);
+  }
+
+  override update(): void {
+    this.point.update();
+    this.updater(this);
+  }
+}
+
+/** Wraps an angle difference into (-pi, pi]. */
+export function wrapAngle(a: number): number {
+  if (a > Math.PI) return a - 2 * Math.PI * Math.floor((a + Math.PI) / (2 * Math.PI));
+  if (a <= -Math.PI) return a + 2 * Math.PI * Math.floor((Math.PI - a) / (2 * Math.PI));
+  return a;
+}
+
+export const scratch = {
+  rel: new Quaternion(),
+  target: new Quaternion(),
+  err: new Quaternion(),
+  frame: new Quaternion(),
+  e: new Vec3(),
+  a: new Vec3(),
+  b: new Vec3(),
+  c: new Vec3(),
+  d: new Vec3(),
+};

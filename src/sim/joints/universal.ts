@@ -1,0 +1,40 @@
+/**
+ * Universal joint (2 DOF: knee, shoulder, elbow): a turn a about axis u fixed in the parent, then b
+ * about axis v fixed in the child (u perpendicular to v). One hard row keeps u_parent . v_child = 0;
+ * the PD rows act about u_parent and v_child, which stay perpendicular, so the joint has no
+ * singular pose (arms straight down included).
+ */
+import { UNIT } from '../rotation';
+import { scratch, wrapAngle, type Joint } from './joint';
+import { relativeRotation } from '../rotation';
+
+export function updateUniversalRows(joint: Joint): void {
+  const { rel, a: uWorld, b: vWorld, c: tmp, d: uxv } = scratch;
+  const [u, v] = joint.dofAxes;
+  const qp = joint.parent.quaternion;
+  const qc = joint.child.quaternion;
+  relativeRotation(qp, qc, rel);
+  UNIT[u].cross(UNIT[v], uxv);
+  // a: where the child's v axis has turned to, about u
+  rel.vmult(UNIT[v], tmp);
+  const angleA = Math.atan2(tmp.dot(uxv), tmp.dot(UNIT[v]));
+  // b: the parent's u axis seen from the child, about v
+  rel.conjugate(scratch.err).vmult(UNIT[u], tmp);
+  const angleB = Math.atan2(tmp.dot(uxv), tmp.dot(UNIT[u]));
+  joint.angles[0] = angleA;
+  joint.angles[1] = angleB;
+
+  qp.vmult(UNIT[u], uWorld);
+  qc.vmult(UNIT[v], vWorld);
+  const rowA = joint.pdRows[0];
+  rowA.setAxisVec(uWorld);
+  rowA.g = wrapAngle(angleA - joint.targets[0]);
+  const rowB = joint.pdRows[1];
+  rowB.setAxisVec(vWorld);
+  rowB.g = wrapAngle(angleB - joint.targets[1]);
+
+  const lock = joint.lockRows[0];
+  vWorld.cross(uWorld, tmp);
+  lock.setAxisVec(tmp);
+  lock.g = uWorld.dot(vWorld);
+}

@@ -1,0 +1,72 @@
+/**
+ * The fixed-step physics world. cannon-es's own stepping reads the wall clock and silently drops
+ * simulated time (physics notes 1), so we own the loop: every step is exactly STEP seconds, every
+ * force and controller target is applied before the solver runs, and the implicit gyroscopic step
+ * (which cannon lacks) is applied to every dynamic body just before it steps.
+ */
+import { Body, GSSolver, NaiveBroadphase, World } from 'cannon-es';
+import { applyGyroscopicStep } from './gyroscopic';
+
+/** s: the integration step of the thesis and of every simulation here */
+export const STEP = 0.001;
+/** gravitational acceleration, m/s^2 */
+export const GRAVITY = 9.81;
+/** Gauss-Seidel iterations: 20 cost 35-40 % more for no gain in flight (physics notes 4) */
+export const SOLVER_ITERATIONS = 10;
+
+/** Something that acts on the world every step: a controller, a force model, a sensor. */
+export interface StepHook {
+  /** before the solver: set targets, apply forces (s: time of the step's start) */
+  beforeStep?(time: number): void;
+  /** after the integration (s: time at the step's end) */
+  afterStep?(time: number): void;
+}
+
+export class PhysicsWorld {
+  readonly world: World;
+  readonly h = STEP;
+  /** steps taken; time is derived from it so it never accumulates rounding */
+  stepCount = 0;
+  private readonly hooks: StepHook[] = [];
+  private dynamicBodies: Body[] = [];
+
+  constructor() {
+    const world = new World({ gravity: { x: 0, y: -GRAVITY, z: 0 } as never, allowSleep: false });
+    const solver = new GSSolver();
+    solver.iterations = SOLVER_ITERATIONS;
+    solver.tolerance = 0;
+    world.solver = solver;
+    world.broadphase = new NaiveBroadphase();
+    world.quatNormalizeFast = false;
+    world.quatNormalizeSkip = 0;
+    // Our own Coulomb friction rows replace cannon's, whose bound ignores the normal force (notes 7).
+    world.defaultContactMaterial.friction = 0;
+    world.defaultContactMaterial.restitution = 0;
+    world.defaultContactMaterial.contactEquationStiffness = 1e7;
+    world.defaultContactMaterial.contactEquationRelaxation = 3;
+    this.world = world;
+  }
+
+  get time(): number {
+    return this.stepCount * this.h;
+  }
+
+  addBody(body: Body): void {
+    this.world.addBody(body);
+    if (body.type === Body.DYNAMIC) this.dynamicBodies.push(body);
+  }
+
+  addHook(hook: StepHook): void {
+    this.hooks.push(hook);
+  }
+
+  step(): void {
+    const t = this.time;
+    for (const hook of this.hooks) hook.beforeStep?.(t);
+    for (const body of this.dynamicBodies) applyGyroscopicStep(body, this.h);
+    this.world.step(this.h);
+    this.stepCount++;
+    const t1 = this.time;
+    for (const hook of this.hooks) hook.afterStep?.(t1);
+  }
+}

@@ -1,0 +1,293 @@
+/**
+ * The twelve diving actions of table B.1 as data. Each maps a press at (x, y) in [0,1]^2 on its
+ * button to a target pose, the time to reach it, balance targets and (takeoffs) a stiffness scale;
+ * each states its phase and what x and y mean in real units.
+ *
+ * Which action may follow which (figure 5.2 is missing from the thesis text; derived from 5.3,
+ * "stand, crouch, takeoff, one or more aerial positions, and extension before entry"):
+ *   stand      -> stand (same facing), crouch
+ *   crouch     -> crouch, stand (same facing), takeoff
+ *   takeoff    -> aerial, extension
+ *   aerial     -> aerial, extension        (pike, open pike, tuck, twist, in any order)
+ *   extension  -> extension, aerial        (e.g. open out, then twist, then extend again)
+ * The first action is a stand: "stand forward" faces the water, "stand backward" has the back to
+ * it, and the diver cannot turn round on the platform. With these twelve, all four takeoff groups
+ * are reachable: forward (stand forward, crouch arms-up, takeoff forward), back (stand backward,
+ * crouch arms-down, takeoff backward), reverse (stand forward ... takeoff backward) and inward
+ * (stand backward ... takeoff forward).
+ */
+import type { BalanceSettings } from '../../sim/control/balance';
+import type { Phase } from '../../sim/character/table';
+import type { DivingActionId } from './actionIds';
+import type { DivingPose } from './pose';
+
+export type Stage = 'stand' | 'crouch' | 'takeoff' | 'aerial' | 'extension';
+export type Facing = 'forward' | 'backward';
+
+export const STAGE_SUCCESSORS: Readonly<Record<Stage, readonly Stage[]>> = {
+  stand: ['stand', 'crouch'],
+  crouch: ['crouch', 'stand', 'takeoff'],
+  takeoff: ['aerial', 'extension'],
+  aerial: ['aerial', 'extension'],
+  extension: ['extension', 'aerial'],
+};
+
+/** One axis of a button: the value at u in [0,1] is from + (to - from) u, in `unit`. */
+export interface ActionParam {
+  readonly meaning: string;
+  readonly unit: 'deg' | 's' | '%';
+  readonly from: number;
+  readonly to: number;
+}
+
+export interface ActionCommand {
+  readonly pose: DivingPose;
+  /** s to reach the pose by linear interpolation of the targets */
+  readonly duration: number;
+  readonly balance: BalanceSettings;
+  /** scale of the hip, knee and ankle gains (jump strength), 1 if absent */
+  readonly legStiffness?: number;
+}
+
+export interface DivingAction {
+  readonly id: DivingActionId;
+  readonly label: string;
+  readonly note: string;
+  readonly stage: Stage;
+  readonly phase: Phase;
+  /** stands only: which way the diver faces */
+  readonly facing?: Facing;
+  readonly x: ActionParam | null;
+  readonly y: ActionParam | null;
+  /** the command for x and y in real units (see x and y) */
+  readonly command: (x: number, y: number) => ActionCommand;
+}
+
+const STAND_LEAN: ActionParam = {
+  meaning: 'target lean of the COM over the ankles',
+  unit: 'deg',
+  from: -4,
+  to: 12,
+};
+const CROUCH_LEAN: ActionParam = {
+  meaning: 'target lean of the COM over the ankles',
+  unit: 'deg',
+  from: -10,
+  to: 20,
+};
+const CROUCH_HEIGHT: ActionParam = {
+  meaning: 'height of crouch (knee bend)',
+  unit: 'deg',
+  from: 100,
+  to: 20,
+};
+const WAIST_BEND: ActionParam = { meaning: 'waist bend', unit: 'deg', from: 0, to: 60 };
+const JUMP: ActionParam = { meaning: 'jump height (leg stiffness)', unit: '%', from: 60, to: 200 };
+const REACH_TIME: ActionParam = { meaning: 'time to reach pose', unit: 's', from: 0.08, to: 0.6 };
+const EXTEND_BEND: ActionParam = { meaning: 'waist bend', unit: 'deg', from: -20, to: 40 };
+
+const rad = Math.PI / 180;
+const straightLegs = { hip: 0, knee: 0 } as const;
+const pointedToes = 35;
+
+function stand(id: DivingActionId, label: string, note: string, facing: Facing): DivingAction {
+  return {
+    id,
+    label,
+    note,
+    facing,
+    stage: 'stand',
+    phase: 'stance',
+    x: STAND_LEAN,
+    y: { meaning: 'arm position (elevation in front)', unit: 'deg', from: -90, to: 90 },
+    command: (lean, arms) => ({
+      pose: { ...straightLegs, ankle: 0, waist: 0, neck: 0, arms: { plane: -90, elevation: arms, elbow: 0 } },
+      duration: 0.4,
+      balance: { lean: lean * rad, lateral: 'hip' },
+    }),
+  };
+}
+
+function crouch(id: DivingActionId, label: string, note: string, arms: DivingPose['arms']): DivingAction {
+  return {
+    id,
+    label,
+    note,
+    stage: 'crouch',
+    phase: 'stance',
+    x: CROUCH_LEAN,
+    y: CROUCH_HEIGHT,
+    command: (lean, knee) => ({
+      pose: { hip: knee * 0.9, knee, ankle: 0, waist: 10, neck: 0, arms },
+      duration: 0.35,
+      balance: { lean: lean * rad, lateral: 'knee' },
+    }),
+  };
+}
+
+function takeoff(
+  id: DivingActionId,
+  label: string,
+  note: string,
+  arms: DivingPose['arms'],
+  knee: number,
+): DivingAction {
+  return {
+    id,
+    label,
+    note,
+    stage: 'takeoff',
+    phase: 'takeoff',
+    x: WAIST_BEND,
+    y: JUMP,
+    command: (waist, strength) => ({
+      pose: { hip: waist / 2, knee, ankle: pointedToes, waist: waist / 2, neck: 0, arms },
+      duration: 0.12,
+      balance: { lean: null, lateral: null },
+      legStiffness: strength / 100,
+    }),
+  };
+}
+
+function aerial(
+  id: DivingActionId,
+  label: string,
+  note: string,
+  x: ActionParam | null,
+  pose: (x: number) => DivingPose,
+  stage: Stage = 'aerial',
+): DivingAction {
+  return {
+    id,
+    label,
+    note,
+    stage,
+    phase: 'flight',
+    x,
+    y: REACH_TIME,
+    command: (xv, time) => ({ pose: pose(xv), duration: time, balance: { lean: null, lateral: null } }),
+  };
+}
+
+export const DIVING_ACTIONS: readonly DivingAction[] = [
+  stand('stand-forward', 'stand forward', 'stand facing the water', 'forward'),
+  stand('stand-backward', 'stand backward', 'stand with the back to the water', 'backward'),
+  crouch('crouch-arms-up', 'crouch arms-up', 'crouch and raise the arms, for a forward takeoff', {
+    plane: -90,
+    elevation: 60,
+    elbow: 0,
+  }),
+  crouch('crouch-arms-down', 'crouch arms-down', 'crouch and lower the arms, for a backward takeoff', {
+    plane: 90,
+    elevation: -60,
+    elbow: 0,
+  }),
+  takeoff(
+    'takeoff-forward',
+    'takeoff forward',
+    'extend hips, knees and ankles to jump',
+    { plane: -90, elevation: 90, elbow: 0 },
+    0,
+  ),
+  takeoff(
+    'takeoff-backward',
+    'takeoff backward',
+    'extend hips and ankles, swing the arms back',
+    { plane: 90, elevation: 60, elbow: 0 },
+    0,
+  ),
+  aerial('pike', 'pike', 'fold at the hips, legs straight', null, () => ({
+    ...{ hip: 125, knee: 0, ankle: pointedToes, waist: 25, neck: 10 },
+    arms: { plane: -90, elevation: 0, elbow: 0 },
+  })),
+  aerial(
+    'open-pike',
+    'open pike',
+    'a pike opened to a chosen angle',
+    { meaning: 'target pike angle (hip flexion)', unit: 'deg', from: 20, to: 120 },
+    (pike) => ({
+      hip: pike,
+      knee: 0,
+      ankle: pointedToes,
+      waist: pike / 5,
+      neck: 0,
+      arms: { plane: -90, elevation: 0, elbow: 0 },
+    }),
+  ),
+  aerial('tuck', 'tuck', 'hug the knees to the chest', null, () => ({
+    ...{ hip: 130, knee: 135, ankle: pointedToes, waist: 20, neck: 15 },
+    arms: { plane: -90, elevation: -10, elbow: 100 },
+  })),
+  aerial(
+    'twist',
+    'twist',
+    'right hand to the head, left hand to the chest',
+    { meaning: 'twist of the waist', unit: 'deg', from: -40, to: 40 },
+    (twist) => ({
+      ...straightLegs,
+      ankle: pointedToes,
+      waist: 0,
+      waistTwist: twist,
+      neck: 0,
+      armR: { plane: -90, elevation: 80, elbow: 140 },
+      armL: { plane: -90, elevation: -20, elbow: 130 },
+    }),
+  ),
+  aerial(
+    'lateral-extend',
+    'lateral extend',
+    'bring the arms laterally over the head',
+    EXTEND_BEND,
+    (waist) => ({
+      ...straightLegs,
+      ankle: pointedToes,
+      waist,
+      waistTwist: 0,
+      neck: 0,
+      arms: { plane: 0, elevation: 90, elbow: 0 },
+    }),
+    'extension',
+  ),
+  aerial(
+    'straight-extend',
+    'straight extend',
+    'bring the arms straight over the head',
+    EXTEND_BEND,
+    (waist) => ({
+      ...straightLegs,
+      ankle: pointedToes,
+      waist,
+      waistTwist: 0,
+      neck: 0,
+      arms: { plane: -90, elevation: 90, elbow: 0 },
+    }),
+    'extension',
+  ),
+];
+
+export const DIVING_ACTION_BY_ID: ReadonlyMap<DivingActionId, DivingAction> = new Map(
+  DIVING_ACTIONS.map((a) => [a.id, a]),
+);
+
+/** An axis value in real units at u in [0,1]. */
+export function paramValue(param: ActionParam | null, u: number): number {
+  return param === null ? 0 : param.from + (param.to - param.from) * u;
+}
+
+/**
+ * Why `next` cannot follow `previous` (null when it can). `facing` is the diver's facing, fixed by
+ * the first stand.
+ */
+export function transitionProblem(
+  previous: DivingAction | null,
+  next: DivingAction,
+  facing: Facing | null,
+): string | null {
+  if (previous === null)
+    return next.stage === 'stand' ? null : `a dive starts with a stand, not "${next.label}"`;
+  if (!STAGE_SUCCESSORS[previous.stage].includes(next.stage))
+    return `"${next.label}" (${next.stage}) cannot follow "${previous.label}" (${previous.stage})`;
+  if (next.facing && facing && next.facing !== facing)
+    return `the diver faces ${facing === 'forward' ? 'the water' : 'the platform'} and cannot turn round`;
+  return null;
+}

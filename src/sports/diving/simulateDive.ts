@@ -1,0 +1,55 @@
+/**
+ * Simulates a whole dive from its events, deterministically: each event is applied at the start of
+ * the 1 ms step nearest its time, a snapshot is kept just before it, and the simulation runs until
+ * the diver is under water (plus a margin) or the time cap.
+ */
+import { STEP } from '../../sim/world';
+import { DiveSimulation, type DiveEvent, type SimulationSnapshot } from './simulation';
+import type { PlatformHeight } from './environment';
+
+/** s simulated after the last event if the diver never reaches the water */
+export const AFTER_LAST_EVENT = 4;
+/** s: no dive is simulated beyond this */
+export const MAX_DURATION = 60;
+
+export interface DiveInput {
+  readonly platform: PlatformHeight;
+  readonly events: readonly DiveEvent[];
+}
+
+export interface DiveRun {
+  readonly simulation: DiveSimulation;
+  /** snapshots[i]: the state just before events[i] was applied */
+  readonly snapshots: SimulationSnapshot[];
+}
+
+export const stepOf = (t: number): number => Math.round(t / STEP);
+
+export function simulateDive(input: DiveInput, options: { until?: number } = {}): DiveRun {
+  const { events } = input;
+  if (events.length === 0) throw new Error('a dive needs at least one event');
+  const simulation = new DiveSimulation(input.platform, events[0]);
+  const last = events[events.length - 1].t;
+  const endStep = stepOf(Math.min(MAX_DURATION, options.until ?? last + AFTER_LAST_EVENT));
+  const snapshots: SimulationSnapshot[] = [];
+  runEvents(simulation, events, 0, snapshots, endStep, options.until === undefined);
+  return { simulation, snapshots };
+}
+
+/** Runs from the simulation's current state, applying events[from...] at their times. */
+export function runEvents(
+  simulation: DiveSimulation,
+  events: readonly DiveEvent[],
+  from: number,
+  snapshots: SimulationSnapshot[],
+  endStep: number,
+  stopWhenFinished: boolean,
+): void {
+  for (let i = from; i < events.length; i++) {
+    const at = stepOf(events[i].t);
+    while (simulation.stepCount < at) simulation.step();
+    snapshots[i] = simulation.snapshot();
+    simulation.apply(events[i].action, events[i].x, events[i].y);
+  }
+  while (simulation.stepCount < endStep && !(stopWhenFinished && simulation.finished)) simulation.step();
+}

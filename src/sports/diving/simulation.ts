@@ -1,0 +1,219 @@
+/**
+ * A dive being simulated: the diver on its platform over the pool, driven by diving actions. The
+ * same class serves a whole motion document (simulateMotion), the worker's online mode (apply an
+ * action now) and resimulation from a snapshot. Frames are recorded every FRAME_STEPS steps; a
+ * snapshot of the whole simulation state is kept before every event.
+ */
+import { Quaternion, Vec3 } from 'cannon-es';
+import { buildCharacter, placeCharacter, type Character } from '../../sim/character/build';
+import { CoulombFriction } from '../../sim/friction';
+import { BalanceController, type BalanceSettings } from '../../sim/control/balance';
+import { PoseController, type PoseControllerState } from '../../sim/control/pose';
+import { PhysicsWorld, STEP } from '../../sim/world';
+import { readBodyStates, writeBodyStates } from '../../sim/snapshot';
+import { STATE_STRIDE, type Recording } from '../../sim/recording';
+import { DIVER } from './diver';
+import {
+  DIVING_ACTION_BY_ID,
+  paramValue,
+  transitionProblem,
+  type DivingAction,
+  type Facing,
+} from './actions';
+import { divingPose } from './pose';
+import { makePlatform, Pool, type PlatformHeight } from './environment';
+import type { DivingActionId } from './actionIds';
+
+/** steps between recorded frames: 8 ms, i.e. 125 frames per second (at least 120 asked) */
+export const FRAME_STEPS = 8;
+/** s simulated after the whole body is under water */
+export const UNDERWATER_MARGIN = 0.3;
+/** feet on the platform: forward and sideways friction coefficients (wet non-slip surface) */
+export const FOOT_FRICTION = 0.8;
+/** m: gap left between the toes (or heels) and the platform's front edge */
+const EDGE_GAP = 0.01;
+const SOLE_DEPTH = 0.92;
+const TOE_REACH = 0.2;
+const HEEL_REACH = 0.06;
+
+const LEG_DOFS = ['hipL.x', 'hipR.x', 'kneeL.x', 'kneeR.x', 'ankleL.x', 'ankleR.x'];
+
+export interface DiveEvent {
+  /** s */
+  readonly t: number;
+  readonly action: DivingActionId;
+  readonly x: number;
+  readonly y: number;
+}
+
+export interface SimulationSnapshot {
+  readonly step: number;
+  readonly bodies: Float64Array;
+  readonly pose: PoseControllerState;
+  readonly balance: BalanceSettings;
+  readonly action: DivingActionId | null;
+  readonly friction: readonly { normalForce: number; touching: boolean }[];
+  readonly pool: ReturnType<Pool['snapshot']>;
+  readonly frameCount: number;
+}
+
+export class DiveSimulation {
+  readonly physics = new PhysicsWorld();
+  readonly character: Character;
+  readonly pose: PoseController;
+  readonly balance: BalanceController;
+  readonly pool: Pool;
+  readonly facing: Facing;
+  readonly recording: Recording;
+  private readonly friction: CoulombFriction[];
+  private readonly bodies;
+  current: DivingAction | null = null;
+
+  constructor(
+    readonly platform: PlatformHeight,
+    start: DiveEvent,
+  ) {
+    const first = DIVING_ACTION_BY_ID.get(start.action);
+    if (!first?.facing) throw new Error(`a dive starts with a stand, not "${start.action}"`);
+    this.facing = first.facing;
+    const physics = this.physics;
+    this.character = buildCharacter(DIVER, physics.h);
+    this.bodies = this.character.links.map((l) => l.body);
+    const ground = makePlatform(platform);
+    physics.addBody(ground);
+    for (const b of this.bodies) physics.addBody(b);
+    for (const j of this.character.joints) physics.world.addConstraint(j);
+    this.friction = ['footL', 'footR'].map((n) => {
+      const f = new CoulombFriction(
+        physics,
+        this.character.linkByName.get(n)!.body,
+        ground,
+        FOOT_FRICTION,
+        FOOT_FRICTION,
+      );
+      physics.world.addConstraint(f);
+      return f;
+    });
+    this.pose = new PoseController(this.character, physics.h);
+    this.balance = new BalanceController(this.character, this.pose, {
+      anklesPitch: ['ankleL.x', 'ankleR.x'],
+      hipsRoll: ['hipL.z', 'hipR.z'],
+      kneesPitch: ['kneeL.x', 'kneeR.x'],
+      feet: ['footL', 'footR'],
+    });
+    this.pool = new Pool(physics, this.character);
+    // order matters: balance sets offsets the pose controller then writes into the joints
+    physics.addHook(this.balance);
+    physics.addHook(this.pose);
+    physics.addHook(this.pool);
+    for (const f of this.friction) physics.addHook(f);
+
+    // the starting pose: standing at the front edge, toes (forward) or heels (backward) at it
+    const command = first.command(paramValue(first.x, start.x), paramValue(first.y, start.y));
+    const angles = divingPose(command.pose);
+    const facingWater = this.facing === 'forward';
+    const z = facingWater ? -(TOE_REACH + EDGE_GAP) : -(HEEL_REACH + EDGE_GAP);
+    const turn = new Quaternion();
+    if (!facingWater) turn.setFromAxisAngle(new Vec3(0, 1, 0), Math.PI);
+    placeCharacter(this.character, new Vec3(0, platform + SOLE_DEPTH + 0.0005, z), turn, angles);
+    this.pose.jumpTo(angles, 0);
+
+    this.recording = {
+      bodies: this.character.links.map((l) => ({
+        name: l.name,
+        mass: l.mass,
+        inertia: l.inertia,
+        halfExtents: l.halfExtents,
+      })),
+      frameInterval: FRAME_STEPS * STEP,
+      states: new Float64Array(STATE_STRIDE * this.bodies.length * 1024),
+      frameCount: 0,
+      moments: this.pool.moments,
+      duration: 0,
+    };
+    this.recordFrame();
+  }
+
+  get time(): number {
+    return this.physics.time;
+  }
+
+  get stepCount(): number {
+    return this.physics.stepCount;
+  }
+
+  /** The whole body under water for the margin: the dive is over. */
+  get finished(): boolean {
+    const at = this.pool.submergedAt;
+    return at !== null && this.time >= at + UNDERWATER_MARGIN - 1e-9;
+  }
+
+  /** Why the action cannot be applied now, or null. */
+  problemWith(action: DivingActionId): string | null {
+    const next = DIVING_ACTION_BY_ID.get(action);
+    if (!next) return `unknown action "${action}"`;
+    return transitionProblem(this.current, next, this.facing);
+  }
+
+  /** Applies an action at the current simulated time. */
+  apply(actionId: DivingActionId, x: number, y: number): void {
+    const problem = this.problemWith(actionId);
+    if (problem) throw new Error(problem);
+    const action = DIVING_ACTION_BY_ID.get(actionId)!;
+    const command = action.command(paramValue(action.x, x), paramValue(action.y, y));
+    const stiffness = command.legStiffness ?? 1;
+    this.pose.setPhase(
+      action.phase,
+      stiffness === 1 ? {} : Object.fromEntries(LEG_DOFS.map((d) => [d, stiffness])),
+    );
+    this.pose.moveTo(divingPose(command.pose), this.time, command.duration);
+    this.balance.settings = command.balance;
+    this.current = action;
+  }
+
+  step(): void {
+    this.physics.step();
+    if (this.physics.stepCount % FRAME_STEPS === 0) this.recordFrame();
+  }
+
+  private recordFrame(): void {
+    const rec = this.recording;
+    const size = STATE_STRIDE * this.bodies.length;
+    if ((rec.frameCount + 1) * size > rec.states.length) {
+      const grown = new Float64Array(rec.states.length * 2);
+      grown.set(rec.states);
+      rec.states = grown;
+    }
+    writeBodyStates(this.bodies, rec.states, rec.frameCount * size);
+    rec.frameCount++;
+    rec.duration = this.time;
+  }
+
+  snapshot(): SimulationSnapshot {
+    const bodies = new Float64Array(STATE_STRIDE * this.bodies.length);
+    writeBodyStates(this.bodies, bodies);
+    return {
+      step: this.physics.stepCount,
+      bodies,
+      pose: this.pose.snapshot(),
+      balance: { ...this.balance.settings },
+      action: this.current?.id ?? null,
+      friction: this.friction.map((f) => ({ normalForce: f.normalForce, touching: f.touching })),
+      pool: this.pool.snapshot(),
+      frameCount: this.recording.frameCount,
+    };
+  }
+
+  /** Returns to a snapshot of this simulation; the recording is cut back to it. */
+  restore(s: SimulationSnapshot): void {
+    this.physics.stepCount = s.step;
+    readBodyStates(this.bodies, s.bodies);
+    this.pose.restore(s.pose);
+    this.balance.settings = { ...s.balance };
+    this.current = s.action === null ? null : DIVING_ACTION_BY_ID.get(s.action)!;
+    s.friction.forEach((f, i) => Object.assign(this.friction[i], f));
+    this.pool.restore(s.pool);
+    this.recording.frameCount = s.frameCount;
+    this.recording.duration = (s.frameCount - 1) * this.recording.frameInterval;
+  }
+}
