@@ -26,7 +26,7 @@ export function writeBodyStates(bodies: readonly Body[], out: Float64Array, offs
 }
 
 export function readBodyStates(bodies: readonly Body[], src: ArrayLike<number>, offset = 0): void {
-  let k = offset;
+  const k = offset;
   for (const b of bodies) {
     b.position.set(src[k], src[k + 1], src[k + 2]);
     b.quaternion.set(src[k + 3], src[k + 4], src[k + 5], src[k + 6]);

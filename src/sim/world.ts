@@ -4,8 +4,9 @@
  * force and controller target is applied before the solver runs, and the implicit gyroscopic step
  * (which cannon lacks) is applied to every dynamic body just before it steps.
  */
-import { Body, GSSolver, NaiveBroadphase, World } from 'cannon-es';
+import { Body, NaiveBroadphase, World } from 'cannon-es';
 import { applyGyroscopicStep } from './gyroscopic';
+import { FlatGSSolver } from './solver';
 
 /** s: the integration step of the thesis and of every simulation here */
 export const STEP = 0.001;
@@ -32,7 +33,7 @@ export class PhysicsWorld {
 
   constructor() {
     const world = new World({ gravity: { x: 0, y: -GRAVITY, z: 0 } as never, allowSleep: false });
-    const solver = new GSSolver();
+    const solver = new FlatGSSolver();
     solver.iterations = SOLVER_ITERATIONS;
     solver.tolerance = 0;
     world.solver = solver;

@@ -2,7 +2,7 @@
  * Balance while standing and crouching (thesis 4.2.2). Sagittal: the ankles act as an inverted
  * pendulum toward a target lean of the centre of mass over the ankles; the ankle target is set so
  * the PD row's error is the lean error itself. Lateral: a spring-damper on the centre of mass's
- * offset from midway between the feet, acting through the hips (standing) or the knees (crouched).
+ * offset from midway between the feet, acting through the hips' roll.
  */
 import { Vec3 } from 'cannon-es';
 import type { Character, Dof } from '../character/build';
@@ -10,7 +10,13 @@ import { centerOfMass } from '../character/measure';
 import { GRAVITY } from '../world';
 import type { PoseController } from './pose';
 
-export type LateralStrategy = 'hip' | 'knee';
+/**
+ * The thesis balances crouches laterally with the knees (extend one, flex the other). Measured on
+ * this model it does move the COM the right way, but as a drift rather than a spring, and every
+ * gain tried (0.3-3 rad/m, either sense) tipped a pushed crouch over within 2 s that the hip strategy
+ * (or no control at all) recovered; so both stances use the hip strategy.
+ */
+export type LateralStrategy = 'hip';
 
 export interface BalanceSettings {
   /** target lean of the COM over the ankles, forward positive (rad); null: no sagittal control */
@@ -31,7 +37,6 @@ export const LATERAL_DAMPING = 0.6;
 export interface BalanceDofs {
   anklesPitch: readonly [string, string];
   hipsRoll: readonly [string, string];
-  kneesPitch: readonly [string, string];
   feet: readonly [string, string];
 }
 
@@ -39,7 +44,6 @@ export class BalanceController {
   settings: BalanceSettings = { lean: null, lateral: null };
   private readonly ankles: Dof[];
   private readonly hips: Dof[];
-  private readonly knees: Dof[];
   private readonly feet: Character['links'][number][];
   private readonly com = new Vec3();
   private readonly comVel = new Vec3();
@@ -56,7 +60,6 @@ export class BalanceController {
     const dof = (n: string) => character.dofByName.get(n) ?? fail(n);
     this.ankles = names.anklesPitch.map(dof);
     this.hips = names.hipsRoll.map(dof);
-    this.knees = names.kneesPitch.map(dof);
     this.feet = names.feet.map((n) => character.linkByName.get(n) ?? fail(n));
   }
 
@@ -111,7 +114,7 @@ export class BalanceController {
     }
     if (strategy !== null) {
       const push = LATERAL_STIFFNESS * state.lateral + LATERAL_DAMPING * state.lateralSpeed;
-      const [l, r] = strategy === 'hip' ? this.hips : this.knees;
+      const [l, r] = this.hips;
       offsets[this.character.dofs.indexOf(l)] += push;
       offsets[this.character.dofs.indexOf(r)] -= push;
     }

@@ -39,7 +39,10 @@ export class PoseController {
     this.setPhase('stance');
   }
 
-  /** Sets the gains of a phase; `scale` of a dof multiplies its kp and kd (e.g. jump strength). */
+  /**
+   * Sets the gains of a phase; `scale` of a dof multiplies its kp and so its torque limit, not its
+   * kd (jump strength: a stiffer, stronger push that is not also more damped).
+   */
   setPhase(phase: Phase, scale: Readonly<Record<string, number>> = {}): void {
     this.phase = phase;
     this.scale = scale;
@@ -47,7 +50,7 @@ export class PoseController {
     for (const dof of this.character.dofs) {
       const { kp, kd } = dof.gains[phase];
       const k = scale[dof.name] ?? 1;
-      dof.joint.setGains(dof.index, k * kp, k * kd, factor * k * kp, this.h);
+      dof.joint.setGains(dof.index, k * kp, kd, factor * k * kp, this.h);
     }
   }
 

@@ -82,6 +82,12 @@ const CROUCH_HEIGHT: ActionParam = {
   to: 20,
 };
 const WAIST_BEND: ActionParam = { meaning: 'waist bend', unit: 'deg', from: 0, to: 60 };
+const WAIST_ARCH: ActionParam = {
+  meaning: 'waist bend (negative: arched back)',
+  unit: 'deg',
+  from: -40,
+  to: 30,
+};
 const JUMP: ActionParam = { meaning: 'jump height (leg stiffness)', unit: '%', from: 60, to: 200 };
 const REACH_TIME: ActionParam = { meaning: 'time to reach pose', unit: 's', from: 0.08, to: 0.6 };
 const EXTEND_BEND: ActionParam = { meaning: 'waist bend', unit: 'deg', from: -20, to: 40 };
@@ -120,7 +126,7 @@ function crouch(id: DivingActionId, label: string, note: string, arms: DivingPos
     command: (lean, knee) => ({
       pose: { hip: knee * 0.9, knee, ankle: 0, waist: 10, neck: 0, arms },
       duration: 0.35,
-      balance: { lean: lean * rad, lateral: 'knee' },
+      balance: { lean: lean * rad, lateral: 'hip' },
     }),
   };
 }
@@ -130,7 +136,7 @@ function takeoff(
   label: string,
   note: string,
   arms: DivingPose['arms'],
-  knee: number,
+  bend: ActionParam,
 ): DivingAction {
   return {
     id,
@@ -138,10 +144,10 @@ function takeoff(
     note,
     stage: 'takeoff',
     phase: 'takeoff',
-    x: WAIST_BEND,
+    x: bend,
     y: JUMP,
     command: (waist, strength) => ({
-      pose: { hip: waist / 2, knee, ankle: pointedToes, waist: waist / 2, neck: 0, arms },
+      pose: { hip: waist, knee: 0, ankle: pointedToes, waist: waist / 3, neck: 0, arms },
       duration: 0.12,
       balance: { lean: null, lateral: null },
       legStiffness: strength / 100,
@@ -187,17 +193,17 @@ export const DIVING_ACTIONS: readonly DivingAction[] = [
     'takeoff forward',
     'extend hips, knees and ankles to jump',
     { plane: -90, elevation: 90, elbow: 0 },
-    0,
+    WAIST_BEND,
   ),
   takeoff(
     'takeoff-backward',
     'takeoff backward',
     'extend hips and ankles, swing the arms back',
     { plane: 90, elevation: 60, elbow: 0 },
-    0,
+    WAIST_ARCH,
   ),
   aerial('pike', 'pike', 'fold at the hips, legs straight', null, () => ({
-    ...{ hip: 125, knee: 0, ankle: pointedToes, waist: 25, neck: 10 },
+    ...{ hip: 135, knee: 0, ankle: pointedToes, waist: 30, neck: 10 },
     arms: { plane: -90, elevation: 0, elbow: 0 },
   })),
   aerial(
@@ -215,7 +221,7 @@ export const DIVING_ACTIONS: readonly DivingAction[] = [
     }),
   ),
   aerial('tuck', 'tuck', 'hug the knees to the chest', null, () => ({
-    ...{ hip: 130, knee: 135, ankle: pointedToes, waist: 20, neck: 15 },
+    ...{ hip: 140, knee: 150, ankle: pointedToes, waist: 25, neck: 15 },
     arms: { plane: -90, elevation: -10, elbow: 100 },
   })),
   aerial(
@@ -228,9 +234,11 @@ export const DIVING_ACTIONS: readonly DivingAction[] = [
       ankle: pointedToes,
       waist: 0,
       waistTwist: twist,
+      // the lopsided arms and a little side bend tilt the somersault axis: that tilt is the twist
+      waistSide: -12,
       neck: 0,
-      armR: { plane: -90, elevation: 80, elbow: 140 },
-      armL: { plane: -90, elevation: -20, elbow: 130 },
+      armR: { plane: -60, elevation: 90, elbow: 130 },
+      armL: { plane: -90, elevation: -60, elbow: 120 },
     }),
   ),
   aerial(

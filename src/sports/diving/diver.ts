@@ -5,6 +5,15 @@
  */
 import { always, byPhase, type CharacterTable } from '../../sim/character/table';
 
+/** m */
+const SOLE_RADIUS = 0.015;
+const SOLE_CORNERS: readonly (readonly [number, number])[] = [
+  [-0.03, -0.07],
+  [0.03, -0.07],
+  [-0.03, 0.185],
+  [0.03, 0.185],
+];
+
 const ankle = byPhase({ stance: [1275, 60], takeoff: [120, 12], flight: [120, 12], landing: [1275, 60] });
 
 export const DIVER: CharacterTable = {
@@ -34,8 +43,14 @@ export const DIVER: CharacterTable = {
       name: 'foot',
       sided: true,
       parts: [{ name: 'foot', mass: 1.34, com: [0.086, -0.887, 0.075], inertia: [0.0076, 0.0084, 0.002] }],
-      // sole at y = -0.92, heel 8.5 cm behind the ankle, toes 17.5 cm ahead of it
-      shapes: [{ kind: 'box', center: [0.086, -0.885, 0.07], halfExtents: [0.045, 0.035, 0.13] }],
+      // The foot touches the ground with four small spheres at the corners of its sole (sole at
+      // y = -0.92, heel 8.5 cm behind the ankle, toes 17.5 cm ahead of it, 9 cm wide): the same
+      // support as a box, at a fraction of the cost of box-box contact.
+      shapes: SOLE_CORNERS.map(([x, z]) => ({
+        kind: 'sphere',
+        center: [0.086 + x, -0.92 + SOLE_RADIUS, z],
+        radius: SOLE_RADIUS,
+      })),
     },
     {
       name: 'chest',

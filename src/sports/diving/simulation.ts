@@ -98,7 +98,6 @@ export class DiveSimulation {
     this.balance = new BalanceController(this.character, this.pose, {
       anklesPitch: ['ankleL.x', 'ankleR.x'],
       hipsRoll: ['hipL.z', 'hipR.z'],
-      kneesPitch: ['kneeL.x', 'kneeR.x'],
       feet: ['footL', 'footR'],
     });
     this.pool = new Pool(physics, this.character);

@@ -1,0 +1,72 @@
+/**
+ * A motion document simulated and analysed: what `npm run simulate` prints and what the app shows
+ * at the end of a dive. The same function runs in Node and in the worker.
+ */
+import type { MotionDocument } from '../motion/document';
+import { trajectoryHash } from '../motion/hash';
+import { STATE_STRIDE } from '../sim/recording';
+import { simulateDive, type DiveRun } from '../sports/diving/simulateDive';
+import { analyzeDive, type DiveAnalysis } from './diveAnalysis';
+
+export interface MotionReport {
+  sport: 'diving';
+  platform: number;
+  code: string | null;
+  name: string;
+  dd: number | null;
+  valid: boolean;
+  problem: string | null;
+  /** half somersaults and half twists, as dive numbers count them */
+  somersaults: number;
+  twists: number;
+  position: DiveAnalysis['position'];
+  /** s */
+  flightTime: number | null;
+  /** m above the water */
+  maxHeight: number;
+  /** deg from vertical at first water contact */
+  entryAngle: number | null;
+  /** rad^2, thesis 4.3.2 */
+  entryCost: number | null;
+  simulatedSeconds: number;
+  wallSeconds: number;
+  /** simulated seconds per wall second */
+  realtimeFactor: number;
+  /** SHA-256 of the recorded states */
+  trajectoryHash: string;
+}
+
+/** Hash of every recorded state of a run. */
+export function runHash(run: DiveRun): string {
+  const rec = run.simulation.recording;
+  return trajectoryHash(rec.states, rec.frameCount * rec.bodies.length * STATE_STRIDE);
+}
+
+export function simulateMotion(doc: MotionDocument): { run: DiveRun; report: MotionReport } {
+  const start = performance.now();
+  const run = simulateDive(doc);
+  const wallSeconds = (performance.now() - start) / 1000;
+  const rec = run.simulation.recording;
+  const a = analyzeDive(rec, doc.platform);
+  const report: MotionReport = {
+    sport: doc.sport,
+    platform: doc.platform,
+    code: a.code,
+    name: a.name,
+    dd: a.dd,
+    valid: a.valid,
+    problem: a.problem,
+    somersaults: a.somersaults,
+    twists: a.twists,
+    position: a.position,
+    flightTime: a.flightTime,
+    maxHeight: a.maxHeight,
+    entryAngle: a.entryAngle,
+    entryCost: a.entryCost,
+    simulatedSeconds: rec.duration,
+    wallSeconds,
+    realtimeFactor: rec.duration / wallSeconds,
+    trajectoryHash: runHash(run),
+  };
+  return { run, report };
+}

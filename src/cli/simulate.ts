@@ -1,0 +1,28 @@
+/**
+ * npm run simulate -- FILE.json: simulates a motion document headless and prints one JSON object
+ * (dive number, rotation, entry, speed, trajectory hash). A bad file: a message on stderr, exit 2.
+ */
+import { readFileSync } from 'node:fs';
+import { MotionError, parseMotionJson } from '../motion/document';
+import { simulateMotion } from '../analysis/report';
+
+function fail(message: string): never {
+  process.stderr.write(`simulate: ${message}\n`);
+  process.exit(2);
+}
+
+const file = process.argv[2];
+if (!file) fail('usage: npm run simulate -- FILE.json');
+let text: string;
+try {
+  text = readFileSync(file, 'utf8');
+} catch (e) {
+  fail(`cannot read ${file}: ${(e as Error).message}`);
+}
+try {
+  const doc = parseMotionJson(text);
+  process.stdout.write(JSON.stringify(simulateMotion(doc).report) + '\n');
+} catch (e) {
+  if (e instanceof MotionError) fail(`${file}: ${e.message}`);
+  throw e;
+}
