@@ -3,6 +3,9 @@
  * does not conserve angular momentum. Bullet's implicit step: in body coordinates, one Newton step
  * on I (w1 - w0) + h w1 x I w1 = 0, i.e. J = I + h (skew(w) I - skew(I w)), J d = h (w x I w),
  * w1 = w - d. Applied to every dynamic body just before the world steps.
+ * Backward Euler is dissipative (0.6 % of the kinetic energy in 2 s of a fast-tumbling passive
+ * diver), so w1 is then rescaled to the body's rotational energy before the step: torque-free
+ * rotation keeps it exactly, and the tumbling linkage then keeps its energy within 0.1 %.
  */
 import type { Body } from 'cannon-es';
 import { Quaternion, Vec3 } from 'cannon-es';
@@ -47,6 +50,11 @@ export function applyGyroscopicStep(body: Body, h: number): void {
   const dx = (c00 * fx + (j02 * j21 - j01 * j22) * fy + (j01 * j12 - j02 * j11) * fz) * inv;
   const dy = (c01 * fx + (j00 * j22 - j02 * j20) * fy + (j02 * j10 - j00 * j12) * fz) * inv;
   const dz = (c02 * fx + (j01 * j20 - j00 * j21) * fy + (j00 * j11 - j01 * j10) * fz) * inv;
-  wb.set(wx - dx, wy - dy, wz - dz);
+  const w1x = wx - dx,
+    w1y = wy - dy,
+    w1z = wz - dz;
+  const e1 = Ix * w1x * w1x + Iy * w1y * w1y + Iz * w1z * w1z;
+  const k = e1 > 0 ? Math.sqrt((Ix * wx * wx + Iy * wy * wy + Iz * wz * wz) / e1) : 1;
+  wb.set(w1x * k, w1y * k, w1z * k);
   q.vmult(wb, body.angularVelocity);
 }
