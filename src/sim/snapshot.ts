@@ -26,7 +26,7 @@ export function writeBodyStates(bodies: readonly Body[], out: Float64Array, offs
 }
 
 export function readBodyStates(bodies: readonly Body[], src: ArrayLike<number>, offset = 0): void {
-  const k = offset;
+  let k = offset;
   for (const b of bodies) {
     b.position.set(src[k], src[k + 1], src[k + 2]);
     b.quaternion.set(src[k + 3], src[k + 4], src[k + 5], src[k + 6]);
@@ -38,6 +38,7 @@ export function readBodyStates(bodies: readonly Body[], src: ArrayLike<number>, 
     b.aabbNeedsUpdate = true;
     b.force.setZero();
     b.torque.setZero();
+    k += STATE_STRIDE;
   }
 }
 

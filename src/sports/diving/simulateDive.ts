@@ -47,6 +47,7 @@ export function runEvents(
 ): void {
   for (let i = from; i < events.length; i++) {
     const at = stepOf(events[i].t);
+    if (at > endStep) break;
     while (simulation.stepCount < at) simulation.step();
     snapshots[i] = simulation.snapshot();
     simulation.apply(events[i].action, events[i].x, events[i].y);

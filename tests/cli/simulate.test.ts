@@ -1,0 +1,55 @@
+/** npm run simulate: one JSON object for a good file; a clear message and exit code 2 for a bad one. */
+import { describe, expect, it } from 'vitest';
+import { spawnSync } from 'node:child_process';
+import { mkdtempSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+
+const run = (file: string) => spawnSync('npx', ['tsx', 'src/cli/simulate.ts', file], { encoding: 'utf8' });
+
+describe('simulate CLI', () => {
+  it('prints the analysis of a motion as one JSON object', () => {
+    const r = run('public/motions/diving/101a.json');
+    expect(r.status).toBe(0);
+    const out = JSON.parse(r.stdout);
+    for (const key of [
+      'sport',
+      'code',
+      'somersaults',
+      'twists',
+      'position',
+      'flightTime',
+      'maxHeight',
+      'entryAngle',
+      'entryCost',
+      'simulatedSeconds',
+      'wallSeconds',
+      'realtimeFactor',
+      'trajectoryHash',
+    ])
+      expect(out).toHaveProperty(key);
+    expect(out.code).toBe('101A');
+    expect(out.trajectoryHash).toMatch(/^[0-9a-f]{64}$/);
+  });
+
+  it('refuses a bad file on stderr with exit code 2', () => {
+    const dir = mkdtempSync(join(tmpdir(), 'ap-'));
+    const cases: [string, RegExp][] = [
+      ['{ not json', /not JSON/],
+      ['{"version":1,"sport":"diving","platform":7,"events":[]}', /platform/],
+      [
+        '{"version":1,"sport":"diving","platform":5,"events":[{"t":0,"action":"somersault","x":0,"y":0}]}',
+        /somersault/,
+      ],
+    ];
+    for (const [i, [text, message]] of cases.entries()) {
+      const file = join(dir, `bad${i}.json`);
+      writeFileSync(file, text);
+      const r = run(file);
+      expect(r.status).toBe(2);
+      expect(r.stdout).toBe('');
+      expect(r.stderr).toMatch(message);
+    }
+    expect(run(join(dir, 'missing.json')).stderr).toMatch(/cannot read/);
+  });
+});

@@ -1,0 +1,43 @@
+/**
+ * Determinism: one motion document gives one trajectory, bit for bit, simulated twice in this
+ * process, in a fresh process, and resimulated from the snapshot saved before any of its events.
+ */
+import { describe, expect, it } from 'vitest';
+import { execFileSync } from 'node:child_process';
+import { readFileSync } from 'node:fs';
+import { parseMotionJson } from '../../src/motion/document';
+import { runHash, simulateMotion } from '../../src/analysis/report';
+import { runEvents, stepOf } from '../../src/sports/diving/simulateDive';
+
+const FILE = 'public/motions/diving/203c.json';
+const doc = parseMotionJson(readFileSync(FILE, 'utf8'));
+
+describe('determinism', () => {
+  const first = simulateMotion(doc);
+
+  it('the same document simulated twice gives the same trajectory hash', () => {
+    expect(simulateMotion(doc).report.trajectoryHash).toBe(first.report.trajectoryHash);
+  });
+
+  it('a fresh process gives the same hash', () => {
+    const out = execFileSync('npx', ['tsx', 'src/cli/simulate.ts', FILE], { encoding: 'utf8' });
+    expect(JSON.parse(out).trajectoryHash).toBe(first.report.trajectoryHash);
+  });
+
+  it('resimulating from the snapshot before each event reproduces the trajectory', () => {
+    const { run } = simulateMotion(doc);
+    const sim = run.simulation;
+    const endStep = sim.stepCount;
+    for (let i = doc.events.length - 1; i >= 1; i--) {
+      sim.restore(run.snapshots[i]);
+      expect(sim.stepCount).toBe(stepOf(doc.events[i].t));
+      runEvents(sim, doc.events, i, run.snapshots, endStep, true);
+      expect(runHash(run)).toBe(first.report.trajectoryHash);
+    }
+  });
+
+  it('a changed event changes the hash', () => {
+    const moved = { ...doc, events: doc.events.map((e, i) => (i === 3 ? { ...e, t: e.t + 0.01 } : e)) };
+    expect(simulateMotion(moved).report.trajectoryHash).not.toBe(first.report.trajectoryHash);
+  });
+});

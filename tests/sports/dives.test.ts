@@ -1,0 +1,30 @@
+/**
+ * Proof that the controllers are real: the motions kept in public/motions/diving, authored with the
+ * twelve actions, are recognized as their own dive numbers with an entry near vertical.
+ */
+import { describe, expect, it } from 'vitest';
+import { readFileSync } from 'node:fs';
+import { parseMotionJson } from '../../src/motion/document';
+import { simulateMotion } from '../../src/analysis/report';
+
+const DIVES = [
+  { file: '101a', code: '101A', platform: 5 },
+  { file: '203c', code: '203C' },
+  { file: '105b', code: '105B' },
+  { file: '5132d', code: '5132D' },
+];
+
+describe('the proof dives', () => {
+  for (const dive of DIVES) {
+    it(`${dive.file}.json is recognized as ${dive.code}, entering within 15 degrees of vertical`, () => {
+      const doc = parseMotionJson(readFileSync(`public/motions/diving/${dive.file}.json`, 'utf8'));
+      if (dive.platform) expect(doc.platform).toBe(dive.platform);
+      const { report } = simulateMotion(doc);
+      expect(report.valid).toBe(true);
+      expect(report.code).toBe(dive.code);
+      expect(report.entryAngle).not.toBeNull();
+      expect(report.entryAngle!).toBeLessThan(15);
+      expect(report.flightTime!).toBeGreaterThan(0.9);
+    });
+  }
+});
