@@ -1,0 +1,63 @@
+/**
+ * npm run bench: simulation speed, as simulated seconds per wall-clock second, of the diver with its
+ * controllers and the recording: standing for 10 s, a 105B from 5 m and a 107C from 10 m. Each is
+ * warmed up (V8 needs a few simulated seconds to optimise), then run several times; the median is
+ * printed beside the thesis's figure (ODE on a 2004 Pentium 4). The last line is one JSON object.
+ */
+import { readFileSync } from 'node:fs';
+import { parseMotionJson, type MotionDocument } from '../motion/document';
+import { simulateDive } from '../sports/diving/simulateDive';
+
+const RUNS = 5;
+/** simulated s per wall s, thesis 5.1 */
+const THESIS_DIVING = 3.7;
+
+interface Case {
+  name: string;
+  doc: MotionDocument;
+  until?: number;
+}
+
+const motion = (file: string) => parseMotionJson(readFileSync(`public/motions/diving/${file}`, 'utf8'));
+
+const CASES: Case[] = [
+  {
+    name: 'standing 10 s',
+    doc: {
+      version: 1,
+      sport: 'diving',
+      platform: 5,
+      events: [{ t: 0, action: 'stand-forward', x: 0.4, y: 0 }],
+    },
+    until: 10,
+  },
+  { name: '105B from 5 m', doc: motion('105b-5m.json') },
+  { name: '107C from 10 m', doc: motion('107c.json') },
+];
+
+function timeOnce(c: Case): { simulated: number; wall: number } {
+  const start = performance.now();
+  const run = simulateDive(c.doc, c.until === undefined ? {} : { until: c.until });
+  return { simulated: run.simulation.time, wall: (performance.now() - start) / 1000 };
+}
+
+const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+
+const results: Record<string, number> = {};
+let totalSimulated = 0;
+let totalWall = 0;
+console.log(`| case | simulated s | median wall s | simulated s per wall s | thesis (ODE, 2004) |`);
+console.log(`|---|---|---|---|---|`);
+for (const c of CASES) {
+  timeOnce(c); // warm-up
+  const runs = Array.from({ length: RUNS }, () => timeOnce(c));
+  const wall = median(runs.map((r) => r.wall));
+  const simulated = runs[0].simulated;
+  totalSimulated += simulated;
+  totalWall += wall;
+  results[c.name] = Number((simulated / wall).toFixed(2));
+  console.log(
+    `| ${c.name} | ${simulated.toFixed(3)} | ${wall.toFixed(3)} | ${(simulated / wall).toFixed(1)} | ${THESIS_DIVING} |`,
+  );
+}
+console.log(JSON.stringify({ diving: Number((totalSimulated / totalWall).toFixed(2)), ...results }));
