@@ -4,7 +4,7 @@
  */
 import type { MotionDocument } from '../motion/document';
 import { trajectoryHash } from '../motion/hash';
-import { STATE_STRIDE } from '../sim/recording';
+import { STATE_STRIDE, type Recording } from '../sim/recording';
 import { simulateDive, type DiveRun } from '../sports/diving/simulateDive';
 import { analyzeDive, type DiveAnalysis } from './diveAnalysis';
 
@@ -36,21 +36,20 @@ export interface MotionReport {
   trajectoryHash: string;
 }
 
-/** Hash of every recorded state of a run. */
-export function runHash(run: DiveRun): string {
-  const rec = run.simulation.recording;
+/** Hash of every state in a recording. */
+export function recordingHash(rec: Recording): string {
   return trajectoryHash(rec.states, rec.frameCount * rec.bodies.length * STATE_STRIDE);
 }
 
-export function simulateMotion(doc: MotionDocument): { run: DiveRun; report: MotionReport } {
-  const start = performance.now();
-  const run = simulateDive(doc);
-  const wallSeconds = (performance.now() - start) / 1000;
-  const rec = run.simulation.recording;
-  const a = analyzeDive(rec, doc.platform);
-  const report: MotionReport = {
-    sport: doc.sport,
-    platform: doc.platform,
+/** Hash of every recorded state of a run. */
+export const runHash = (run: DiveRun): string => recordingHash(run.simulation.recording);
+
+/** The report of a recorded dive; wallSeconds is how long simulating it took (0 if unknown). */
+export function reportFor(rec: Recording, platform: number, wallSeconds: number): MotionReport {
+  const a = analyzeDive(rec, platform);
+  return {
+    sport: 'diving',
+    platform,
     code: a.code,
     name: a.name,
     dd: a.dd,
@@ -65,8 +64,14 @@ export function simulateMotion(doc: MotionDocument): { run: DiveRun; report: Mot
     entryCost: a.entryCost,
     simulatedSeconds: rec.duration,
     wallSeconds,
-    realtimeFactor: rec.duration / wallSeconds,
-    trajectoryHash: runHash(run),
+    realtimeFactor: wallSeconds > 0 ? rec.duration / wallSeconds : 0,
+    trajectoryHash: recordingHash(rec),
   };
-  return { run, report };
+}
+
+export function simulateMotion(doc: MotionDocument): { run: DiveRun; report: MotionReport } {
+  const start = performance.now();
+  const run = simulateDive(doc);
+  const wallSeconds = (performance.now() - start) / 1000;
+  return { run, report: reportFor(run.simulation.recording, doc.platform, wallSeconds) };
 }

@@ -1,0 +1,103 @@
+/**
+ * The main thread's handle on the simulation worker: commands as methods (answers as promises),
+ * frames into a buffer the render loop samples, and listeners for the clock and the end of a dive.
+ * Frames never pass through React state.
+ */
+import type { DivingActionId } from '../sports/diving/actionIds';
+import type { LinkGeometry } from '../sim/character/geometry';
+import type { FromWorker, MotionEventData, ToWorker } from './protocol';
+
+type Message<T extends FromWorker['type']> = Extract<FromWorker, { type: T }>;
+type Listener<T extends FromWorker['type']> = (message: Message<T>) => void;
+
+export class SimulationClient {
+  private readonly listeners = new Map<string, Set<(m: FromWorker) => void>>();
+  private readonly pending = new Map<number, (m: FromWorker) => void>();
+  private nextRequest = 1;
+
+  constructor(private readonly worker: Worker) {
+    worker.onmessage = (e: MessageEvent<FromWorker>) => this.receive(e.data);
+  }
+
+  static create(): SimulationClient {
+    return new SimulationClient(new Worker(new URL('./sim.worker.ts', import.meta.url), { type: 'module' }));
+  }
+
+  private receive(m: FromWorker): void {
+    if ('requestId' in m) {
+      const resolve = this.pending.get(m.requestId);
+      this.pending.delete(m.requestId);
+      resolve?.(m);
+    }
+    for (const l of this.listeners.get(m.type) ?? []) l(m);
+  }
+
+  private send(m: ToWorker): void {
+    this.worker.postMessage(m);
+  }
+
+  on<T extends FromWorker['type']>(type: T, listener: Listener<T>): () => void {
+    const set = this.listeners.get(type) ?? new Set();
+    this.listeners.set(type, set);
+    set.add(listener as (m: FromWorker) => void);
+    return () => set.delete(listener as (m: FromWorker) => void);
+  }
+
+  /** A new dive: the diver standing on the platform; resolves with the shapes to draw. */
+  start(platform: 5 | 10, first: MotionEventData): Promise<LinkGeometry[]> {
+    return new Promise((resolve) => {
+      const off = this.on('ready', (m) => {
+        off();
+        resolve(m.geometry);
+      });
+      this.send({ type: 'start', platform, first });
+    });
+  }
+
+  /** Applies an action at the current simulated time: the event, or the reason it was refused. */
+  apply(
+    action: DivingActionId,
+    x: number,
+    y: number,
+  ): Promise<{ event: MotionEventData } | { reason: string }> {
+    const requestId = this.nextRequest++;
+    return new Promise((resolve) => {
+      this.pending.set(requestId, (m) =>
+        resolve(
+          m.type === 'applied'
+            ? { event: m.event }
+            : { reason: m.type === 'refused' ? m.reason : 'no answer' },
+        ),
+      );
+      this.send({ type: 'apply', action, x, y, requestId });
+    });
+  }
+
+  preview(action: DivingActionId, x: number, y: number): Promise<Float32Array> {
+    const requestId = this.nextRequest++;
+    return new Promise((resolve) => {
+      this.pending.set(requestId, (m) => resolve(m.type === 'preview' ? m.states : new Float32Array()));
+      this.send({ type: 'preview', action, x, y, requestId });
+    });
+  }
+
+  pause(): void {
+    this.send({ type: 'pause' });
+  }
+
+  resume(): void {
+    this.send({ type: 'resume' });
+  }
+
+  step(ms: number): void {
+    this.send({ type: 'step', ms });
+  }
+
+  setSpeed(speed: number): void {
+    this.send({ type: 'speed', speed });
+  }
+
+  terminate(): void {
+    this.worker.terminate();
+  }
+}

@@ -1,0 +1,68 @@
+/**
+ * The messages between the main thread and the simulation worker. Frames travel as transferable
+ * Float32Array chunks; everything else is small structured-clone data. The worker owns the clock:
+ * it steps the simulation exactly 1 ms at a time to keep up with wall clock times speed.
+ */
+import type { LinkGeometry } from '../sim/character/geometry';
+import type { MotionReport } from '../analysis/report';
+import type { DivingActionId } from '../sports/diving/actionIds';
+
+/** Numbers per body in a frame: px py pz qx qy qz qw (m, unit quaternion). */
+export const FRAME_BODY_STRIDE = 7;
+
+export interface MotionEventData {
+  /** s */
+  t: number;
+  action: DivingActionId;
+  x: number;
+  y: number;
+}
+
+export type ToWorker =
+  /** start a new online session: the diver standing on the platform after the first event */
+  | { type: 'start'; platform: 5 | 10; first: MotionEventData }
+  /** apply an action now (at the current simulated time) */
+  | { type: 'apply'; action: DivingActionId; x: number; y: number; requestId: number }
+  | { type: 'pause' }
+  | { type: 'resume' }
+  /** advance this many ms of simulated time while paused */
+  | { type: 'step'; ms: number }
+  /** simulated seconds per wall second: 1, 0.5, 0.25, 0.1 */
+  | { type: 'speed'; speed: number }
+  /** the pose an action at (x, y) would aim for, drawn in the inset */
+  | { type: 'preview'; action: DivingActionId; x: number; y: number; requestId: number };
+
+export interface LiveStats {
+  /** s */
+  time: number;
+  /** m above the water */
+  comHeight: number;
+  /** so far, in half turns (signed degrees in somersaultDegrees) */
+  somersaultDegrees: number;
+  twistDegrees: number;
+  action: DivingActionId | null;
+  phase: 'platform' | 'flight' | 'water';
+}
+
+export type FromWorker =
+  | { type: 'ready'; geometry: LinkGeometry[]; platform: 5 | 10 }
+  /**
+   * `count` frames, every `interval` s from `t0`; states holds count * bodies * FRAME_BODY_STRIDE
+   * numbers (transferred, not copied)
+   */
+  | { type: 'frames'; t0: number; interval: number; count: number; states: Float32Array }
+  | { type: 'applied'; requestId: number; event: MotionEventData }
+  | { type: 'refused'; requestId: number; reason: string }
+  | {
+      type: 'clock';
+      running: boolean;
+      /** requested speed and the speed actually achieved over the last second */
+      speed: number;
+      achievedSpeed: number;
+      /** true when the machine cannot keep up and the clock runs slower than asked */
+      behind: boolean;
+      stats: LiveStats;
+    }
+  | { type: 'preview'; requestId: number; states: Float32Array }
+  | { type: 'finished'; report: MotionReport; events: MotionEventData[] }
+  | { type: 'error'; message: string };

@@ -1,0 +1,129 @@
+/**
+ * The simulation worker: hosts an online session and its real-time clock. Every TICK_MS it steps
+ * the simulation exactly 1 ms at a time as far as the clock says it owes (never cannon's
+ * wall-clock stepping), within a wall-time budget so the worker stays responsive, then streams the
+ * new frames to the main thread as transferable buffers.
+ */
+import { STEP } from '../sim/world';
+import { RealtimeClock } from './clock';
+import { OnlineSession, PosePreview } from './session';
+import type { FromWorker, ToWorker } from './protocol';
+
+const TICK_MS = 8;
+/** ms of stepping per tick at most: beyond it the clock falls behind and says so */
+const STEP_BUDGET_MS = 12;
+/** ms between clock/HUD messages */
+const CLOCK_EVERY_MS = 100;
+
+const scope = self as unknown as {
+  postMessage(message: FromWorker, transfer?: Transferable[]): void;
+  onmessage: ((e: MessageEvent<ToWorker>) => void) | null;
+};
+const post = (message: FromWorker, transfer: Transferable[] = []) => scope.postMessage(message, transfer);
+
+let session: OnlineSession | null = null;
+const clock = new RealtimeClock(STEP);
+const preview = new PosePreview();
+let lastClockMessage = 0;
+
+function sendFrames(): void {
+  const frames = session?.takeFrames();
+  if (frames) post({ type: 'frames', ...frames }, [frames.states.buffer]);
+}
+
+function sendClock(now: number): void {
+  if (!session) return;
+  lastClockMessage = now;
+  post({
+    type: 'clock',
+    running: clock.running,
+    speed: clock.speed,
+    achievedSpeed: clock.running ? clock.achievedSpeed : 0,
+    behind: clock.behind,
+    stats: session.stats(),
+  });
+}
+
+function finishIfOver(now: number): void {
+  if (!session?.over || !clock.running) return;
+  clock.stop();
+  sendFrames();
+  sendClock(now);
+  post({ type: 'finished', report: session.report(), events: session.events });
+}
+
+function advance(steps: number): void {
+  for (let i = 0; i < steps && session && !session.over; i++) session.step();
+}
+
+function tick(): void {
+  const now = performance.now();
+  if (session && clock.running) {
+    const owed = clock.due(now);
+    let done = 0;
+    while (done < owed && !session.over && performance.now() - now < STEP_BUDGET_MS) {
+      const batch = Math.min(8, owed - done);
+      advance(batch);
+      done += batch;
+    }
+    clock.took(done, performance.now());
+    sendFrames();
+    finishIfOver(now);
+  }
+  if (now - lastClockMessage >= CLOCK_EVERY_MS) sendClock(now);
+}
+
+setInterval(tick, TICK_MS);
+
+function handle(msg: ToWorker): void {
+  const now = performance.now();
+  switch (msg.type) {
+    case 'start':
+      clock.stop();
+      session = new OnlineSession(msg.platform, msg.first);
+      post({ type: 'ready', geometry: session.geometry, platform: msg.platform });
+      sendFrames();
+      sendClock(now);
+      return;
+    case 'apply': {
+      if (!session) return post({ type: 'refused', requestId: msg.requestId, reason: 'no dive started' });
+      const problem = session.problemWith(msg.action);
+      if (problem) return post({ type: 'refused', requestId: msg.requestId, reason: problem });
+      post({ type: 'applied', requestId: msg.requestId, event: session.apply(msg.action, msg.x, msg.y) });
+      return;
+    }
+    case 'pause':
+      clock.stop();
+      sendClock(now);
+      return;
+    case 'resume':
+      if (session && !session.over) clock.start(now);
+      sendClock(now);
+      return;
+    case 'step':
+      if (!session || clock.running) return;
+      advance(Math.round(msg.ms));
+      sendFrames();
+      sendClock(now);
+      if (session.over) post({ type: 'finished', report: session.report(), events: session.events });
+      return;
+    case 'speed':
+      clock.speed = msg.speed;
+      if (clock.running) clock.start(now);
+      sendClock(now);
+      return;
+    case 'preview': {
+      const states = preview.pose(msg.action, msg.x, msg.y);
+      post({ type: 'preview', requestId: msg.requestId, states }, [states.buffer]);
+      return;
+    }
+  }
+}
+
+scope.onmessage = (e) => {
+  try {
+    handle(e.data);
+  } catch (err) {
+    post({ type: 'error', message: err instanceof Error ? err.message : String(err) });
+  }
+};
