@@ -30,7 +30,11 @@ export type ToWorker =
   /** simulated seconds per wall second: 1, 0.5, 0.25, 0.1 */
   | { type: 'speed'; speed: number }
   /** the pose an action at (x, y) would aim for, drawn in the inset */
-  | { type: 'preview'; action: DivingActionId; x: number; y: number; requestId: number };
+  | { type: 'preview'; action: DivingActionId; x: number; y: number; requestId: number }
+  /** offline: simulate a whole motion (answers 'resimulated' from frame 0) */
+  | { type: 'load'; platform: 5 | 10; events: MotionEventData[]; requestId: number }
+  /** offline: the edited events; resimulates from the snapshot before the earliest change */
+  | { type: 'edit'; events: MotionEventData[]; requestId: number };
 
 export interface LiveStats {
   /** s */
@@ -65,4 +69,18 @@ export type FromWorker =
     }
   | { type: 'preview'; requestId: number; states: Float32Array }
   | { type: 'finished'; report: MotionReport; events: MotionEventData[] }
+  /**
+   * offline: the recording from `fromFrame` on changed (frames before it are as they were); the
+   * recording now has `frameCount` frames in all
+   */
+  | {
+      type: 'resimulated';
+      requestId: number;
+      fromFrame: number;
+      frameCount: number;
+      steps: number;
+      frames: { t0: number; interval: number; count: number; states: Float32Array };
+      report: MotionReport;
+      geometry: LinkGeometry[];
+    }
   | { type: 'error'; message: string };

@@ -10,12 +10,12 @@ import { divingPose } from '../sports/diving/pose';
 import { buildCharacter, placeCharacter, type Character } from '../sim/character/build';
 import { characterGeometry } from '../sim/character/geometry';
 import { DIVER } from '../sports/diving/diver';
-import { STATE_STRIDE } from '../sim/recording';
 import { MAX_MOTION_SECONDS } from '../motion/document';
 import { LiveRotation } from '../analysis/live';
 import { reportFor, type MotionReport } from '../analysis/report';
 import type { DivingActionId } from '../sports/diving/actionIds';
 import { FRAME_BODY_STRIDE, type LiveStats, type MotionEventData } from './protocol';
+import { recordingFrames, type FrameChunk } from './frames';
 
 export class OnlineSession {
   readonly simulation: DiveSimulation;
@@ -108,21 +108,12 @@ export class OnlineSession {
   }
 
   /** Frames recorded since the last call, as positions and orientations (Float32, transferable). */
-  takeFrames(): { t0: number; interval: number; count: number; states: Float32Array } | null {
+  takeFrames(): FrameChunk | null {
     const rec = this.simulation.recording;
-    const count = rec.frameCount - this.sentFrames;
-    if (count <= 0) return null;
-    const bodies = rec.bodies.length;
-    const states = new Float32Array(count * bodies * FRAME_BODY_STRIDE);
-    for (let f = 0; f < count; f++)
-      for (let b = 0; b < bodies; b++) {
-        const src = ((this.sentFrames + f) * bodies + b) * STATE_STRIDE;
-        const dst = (f * bodies + b) * FRAME_BODY_STRIDE;
-        for (let k = 0; k < FRAME_BODY_STRIDE; k++) states[dst + k] = rec.states[src + k];
-      }
-    const t0 = this.sentFrames * rec.frameInterval;
+    if (rec.frameCount <= this.sentFrames) return null;
+    const chunk = recordingFrames(rec, this.sentFrames);
     this.sentFrames = rec.frameCount;
-    return { t0, interval: rec.frameInterval, count, states };
+    return chunk;
   }
 
   /** The analysis of the dive, once it is over. */

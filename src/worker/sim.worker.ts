@@ -7,6 +7,8 @@
 import { STEP } from '../sim/world';
 import { RealtimeClock } from './clock';
 import { OnlineSession, PosePreview } from './session';
+import { OfflineMotion, type Resimulation } from './offline';
+import { characterGeometry } from '../sim/character/geometry';
 import type { FromWorker, ToWorker } from './protocol';
 
 const TICK_MS = 8;
@@ -22,6 +24,7 @@ const scope = self as unknown as {
 const post = (message: FromWorker, transfer: Transferable[] = []) => scope.postMessage(message, transfer);
 
 let session: OnlineSession | null = null;
+let offline: OfflineMotion | null = null;
 const clock = new RealtimeClock(STEP);
 const preview = new PosePreview();
 let lastClockMessage = 0;
@@ -112,6 +115,40 @@ function handle(msg: ToWorker): void {
       if (clock.running) clock.start(now);
       sendClock(now);
       return;
+    case 'load':
+    case 'edit': {
+      clock.stop();
+      let result: Resimulation;
+      try {
+        if (msg.type === 'load') {
+          offline = new OfflineMotion(msg.platform, msg.events);
+          result = { fromFrame: 0, steps: offline.simulation.stepCount, report: offline.report() };
+        } else if (offline) result = offline.edit(msg.events);
+        else throw new Error('no motion loaded to edit');
+      } catch (err) {
+        return post({
+          type: 'refused',
+          requestId: msg.requestId,
+          reason: err instanceof Error ? err.message : String(err),
+        });
+      }
+      if (!offline) return;
+      const frames = offline.frames(result.fromFrame);
+      post(
+        {
+          type: 'resimulated',
+          requestId: msg.requestId,
+          fromFrame: result.fromFrame,
+          frameCount: offline.recording.frameCount,
+          steps: result.steps,
+          frames,
+          report: result.report,
+          geometry: characterGeometry(offline.simulation.character),
+        },
+        [frames.states.buffer],
+      );
+      return;
+    }
     case 'preview': {
       const states = preview.pose(msg.action, msg.x, msg.y);
       post({ type: 'preview', requestId: msg.requestId, states }, [states.buffer]);

@@ -299,3 +299,18 @@ export function transitionProblem(
     return `the diver faces ${facing === 'forward' ? 'the water' : 'the platform'} and cannot turn round`;
   return null;
 }
+
+/** Why a sequence of actions is not a dive that can be simulated (null when it is). */
+export function sequenceProblem(ids: readonly DivingActionId[]): string | null {
+  let previous: DivingAction | null = null;
+  let facing: Facing | null = null;
+  for (const [i, id] of ids.entries()) {
+    const next = DIVING_ACTION_BY_ID.get(id);
+    if (!next) return `event ${i + 1}: unknown action "${id}"`;
+    const problem = transitionProblem(previous, next, facing);
+    if (problem) return `event ${i + 1}: ${problem}`;
+    facing ??= next.facing ?? null;
+    previous = next;
+  }
+  return null;
+}

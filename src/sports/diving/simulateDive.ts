@@ -25,12 +25,15 @@ export interface DiveRun {
 
 export const stepOf = (t: number): number => Math.round(t / STEP);
 
+/** Where a dive's simulation stops if the diver never reaches the water. */
+export const endStepFor = (events: readonly DiveEvent[], until?: number): number =>
+  stepOf(Math.min(MAX_DURATION, until ?? events[events.length - 1].t + AFTER_LAST_EVENT));
+
 export function simulateDive(input: DiveInput, options: { until?: number } = {}): DiveRun {
   const { events } = input;
   if (events.length === 0) throw new Error('a dive needs at least one event');
   const simulation = new DiveSimulation(input.platform, events[0]);
-  const last = events[events.length - 1].t;
-  const endStep = stepOf(Math.min(MAX_DURATION, options.until ?? last + AFTER_LAST_EVENT));
+  const endStep = endStepFor(events, options.until);
   const snapshots: SimulationSnapshot[] = [];
   runEvents(simulation, events, 0, snapshots, endStep, options.until === undefined);
   return { simulation, snapshots };
