@@ -79,7 +79,7 @@ export class OfflineMotion {
     sim.restore(snapshot);
     this.events = [...events];
     this.run.snapshots.length = k;
-    runEvents(sim, this.events, k, this.run.snapshots, endStepFor(this.events), true);
+    runEvents(sim, this.events, k, this.run.snapshots, endStepFor(this.events), 'finished');
     return {
       fromFrame: Math.floor(snapshot.step / FRAME_STEPS) + 1,
       steps: sim.stepCount - snapshot.step,

@@ -31,7 +31,7 @@ describe('determinism', () => {
     for (let i = doc.events.length - 1; i >= 1; i--) {
       sim.restore(run.snapshots[i]);
       expect(sim.stepCount).toBe(stepOf(doc.events[i].t));
-      runEvents(sim, doc.events, i, run.snapshots, endStep, true);
+      runEvents(sim, doc.events, i, run.snapshots, endStep, 'finished');
       expect(runHash(run)).toBe(first.report.trajectoryHash);
     }
   });

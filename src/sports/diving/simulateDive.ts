@@ -35,19 +35,36 @@ export function simulateDive(input: DiveInput, options: { until?: number } = {})
   const simulation = new DiveSimulation(input.platform, events[0]);
   const endStep = endStepFor(events, options.until);
   const snapshots: SimulationSnapshot[] = [];
-  runEvents(simulation, events, 0, snapshots, endStep, options.until === undefined);
+  runEvents(simulation, events, 0, snapshots, endStep, options.until === undefined ? 'finished' : 'end');
   return { simulation, snapshots };
 }
 
-/** Runs from the simulation's current state, applying events[from...] at their times. */
+/** When a run may stop early: never, once the dive is over, or once the entry is measured. */
+export type StopWhen = 'end' | 'finished' | 'entered';
+
+const STOPS: Readonly<Record<StopWhen, (s: DiveSimulation) => boolean>> = {
+  end: () => false,
+  finished: (s) => s.finished,
+  // one recorded frame past the upper body going under, so the entry is measured to its end
+  entered: (s) => {
+    const t2 = s.pool.moments.upperBodyUnderWater;
+    return t2 !== null && s.time >= t2 + s.recording.frameInterval;
+  },
+};
+
+/**
+ * Runs from the simulation's current state, applying events[from...] at their times, until
+ * endStep or the stop condition.
+ */
 export function runEvents(
   simulation: DiveSimulation,
   events: readonly DiveEvent[],
   from: number,
   snapshots: SimulationSnapshot[],
   endStep: number,
-  stopWhenFinished: boolean,
+  stopWhen: StopWhen,
 ): void {
+  const stop = STOPS[stopWhen];
   for (let i = from; i < events.length; i++) {
     const at = stepOf(events[i].t);
     if (at > endStep) break;
@@ -55,5 +72,5 @@ export function runEvents(
     snapshots[i] = simulation.snapshot();
     simulation.apply(events[i].action, events[i].x, events[i].y);
   }
-  while (simulation.stepCount < endStep && !(stopWhenFinished && simulation.finished)) simulation.step();
+  while (simulation.stepCount < endStep && !stop(simulation)) simulation.step();
 }

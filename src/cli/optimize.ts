@@ -1,0 +1,69 @@
+/**
+ * npm run optimize -- FILE.json --event INDEX [--samples N] [--range SECONDS] [--param t|x|y]:
+ * tunes one event of a motion for the best water entry (thesis 4.3.2) and prints one JSON object:
+ * the event's value and entry cost before and after, the timing window, the samples.
+ */
+import { readFileSync } from 'node:fs';
+import { parseArgs } from 'node:util';
+import { MotionError, parseMotionJson } from '../motion/document';
+import { optimizeEvent, type Parameter } from '../analysis/optimize';
+
+function fail(message: string): never {
+  process.stderr.write(`optimize: ${message}\n`);
+  process.exit(2);
+}
+
+let parsed;
+try {
+  parsed = parseArgs({
+    allowPositionals: true,
+    options: {
+      event: { type: 'string' },
+      samples: { type: 'string', default: '21' },
+      range: { type: 'string' },
+      param: { type: 'string', default: 't' },
+    },
+  });
+} catch (e) {
+  fail((e as Error).message);
+}
+const { positionals, values } = parsed;
+const file = positionals[0];
+if (!file || values.event === undefined)
+  fail('usage: npm run optimize -- FILE.json --event INDEX [--samples N] [--range SECONDS] [--param t|x|y]');
+const index = Number(values.event);
+const samples = Number(values.samples);
+const range = values.range === undefined ? undefined : Number(values.range);
+const parameter = values.param as Parameter;
+if (!['t', 'x', 'y'].includes(parameter)) fail(`--param must be t, x or y (got ${values.param})`);
+if (!Number.isInteger(samples) || samples < 2 || samples > 201)
+  fail(`--samples must be an integer 2..201 (got ${values.samples})`);
+if (range !== undefined && !(range > 0 && range <= 5))
+  fail(`--range must be a number of seconds in (0, 5] (got ${values.range})`);
+
+let doc;
+try {
+  doc = parseMotionJson(readFileSync(file, 'utf8'));
+} catch (e) {
+  fail(e instanceof MotionError ? `${file}: ${e.message}` : `cannot read ${file}: ${(e as Error).message}`);
+}
+if (!Number.isInteger(index) || index < 1 || index >= doc.events.length)
+  fail(
+    `--event must be an event index 1..${doc.events.length - 1} (event 0 is the start; got ${values.event})`,
+  );
+
+const start = performance.now();
+const r = optimizeEvent(doc.platform, doc.events, index, parameter, { samples, range });
+process.stdout.write(
+  JSON.stringify({
+    event: index,
+    action: doc.events[index].action,
+    parameter,
+    before: { value: r.before.value, cost: r.before.cost },
+    after: { value: r.after.value, cost: r.after.cost },
+    window: r.window,
+    evaluations: r.evaluations,
+    wallSeconds: (performance.now() - start) / 1000,
+    samples: r.samples,
+  }) + '\n',
+);
