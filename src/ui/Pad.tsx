@@ -1,0 +1,97 @@
+/**
+ * One action button of the palette: a 2D pad. Pressing at (x, y) applies the action with those
+ * parameters (y up); the pad states its axes in words and units, marks the last point pressed with
+ * a crosshair, and when the action cannot follow the current one it is disabled with the reason
+ * shown on hover and focus. Keyboard: arrows move the point (Shift: bigger steps), Enter or Space
+ * applies. Pointer events, so mouse, pen and touch all work; hovering previews the pose.
+ */
+import { useId, useState, type KeyboardEvent, type PointerEvent } from 'react';
+import type { DivingAction } from '../sports/diving/actions';
+import type { PadPoint } from '../state/sessionStore';
+import { axisText, PAD_CENTRE, padPosition, pointAfterKey, pointOnPad, pointText } from './padMath';
+
+export interface PadProps {
+  action: DivingAction;
+  /** why it cannot be pressed now, null when it can */
+  reason: string | null;
+  lastPressed: PadPoint | undefined;
+  onPress: (point: PadPoint) => void;
+  /** the point under the pointer or the keyboard point, null when neither is over the pad */
+  onPreview: (point: PadPoint | null) => void;
+}
+
+const at = (p: PadPoint) => {
+  const { left, top } = padPosition(p);
+  return { left: `${left * 100}%`, top: `${top * 100}%` };
+};
+
+export function Pad({ action, reason, lastPressed, onPress, onPreview }: PadProps) {
+  const [point, setPoint] = useState<PadPoint>(lastPressed ?? PAD_CENTRE);
+  const descriptionId = useId();
+  const reasonId = useId();
+  const disabled = reason !== null;
+
+  const press = (p: PadPoint) => {
+    setPoint(p);
+    if (!disabled) onPress(p);
+  };
+  const onPointerDown = (e: PointerEvent<HTMLButtonElement>) => {
+    if (e.pointerType === 'mouse' && e.button !== 0) return;
+    press(pointOnPad(e.clientX, e.clientY, e.currentTarget.getBoundingClientRect()));
+  };
+  const onPointerMove = (e: PointerEvent<HTMLButtonElement>) => {
+    if (e.pointerType !== 'touch')
+      onPreview(pointOnPad(e.clientX, e.clientY, e.currentTarget.getBoundingClientRect()));
+  };
+  const onKeyDown = (e: KeyboardEvent<HTMLButtonElement>) => {
+    if (e.altKey || e.ctrlKey || e.metaKey) return;
+    if (e.key === 'Enter' || e.key === ' ') {
+      e.preventDefault();
+      if (!e.repeat) press(point);
+      return;
+    }
+    const next = pointAfterKey(point, e.key, e.shiftKey);
+    if (!next) return;
+    e.preventDefault();
+    setPoint(next);
+    onPreview(next);
+  };
+
+  return (
+    <button
+      type="button"
+      className={`pad pad-${action.stage}`}
+      aria-label={action.label}
+      aria-disabled={disabled}
+      aria-describedby={disabled ? `${reasonId} ${descriptionId}` : descriptionId}
+      data-action={action.id}
+      onPointerDown={onPointerDown}
+      onPointerMove={onPointerMove}
+      onPointerLeave={() => onPreview(null)}
+      onFocus={() => onPreview(point)}
+      onBlur={() => onPreview(null)}
+      onKeyDown={onKeyDown}
+      onContextMenu={(e) => e.preventDefault()}
+    >
+      <span className="pad-label" aria-hidden="true">
+        {action.label}
+      </span>
+      <span className="pad-axes" aria-hidden="true">
+        <span>{axisText('x', action.x)}</span>
+        <span>{axisText('y', action.y)}</span>
+      </span>
+      {lastPressed && (
+        <span className="pad-crosshair" style={at(lastPressed)} aria-hidden="true" data-testid="crosshair" />
+      )}
+      <span className="pad-cursor" style={at(point)} aria-hidden="true" />
+      <span id={descriptionId} className="visually-hidden">
+        {`${action.note}. ${axisText('x', action.x)}; ${axisText('y', action.y)}. Point: ${pointText(point, action.x, action.y)}.`}
+      </span>
+      {disabled && (
+        <span id={reasonId} role="tooltip" className="pad-reason">
+          {reason}
+        </span>
+      )}
+    </button>
+  );
+}

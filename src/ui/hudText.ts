@@ -1,0 +1,42 @@
+/** The HUD's numbers in words: time, centre-of-mass height, rotation in half turns and degrees. */
+import { DIVING_ACTION_BY_ID } from '../sports/diving/actions';
+import type { LiveStats } from '../worker/protocol';
+
+export interface HudLine {
+  readonly label: string;
+  readonly value: string;
+}
+
+const PHASES: Record<LiveStats['phase'], string> = {
+  platform: 'on the platform',
+  flight: 'in flight',
+  water: 'in the water',
+};
+
+/** "2.9 half turns (521°)"; the direction follows when it is not zero. */
+export function rotationText(degrees: number, positive: string, negative: string): string {
+  const halves = Math.abs(degrees) / 180;
+  const deg = Math.round(Math.abs(degrees));
+  const direction = deg === 0 ? '' : ` ${degrees > 0 ? positive : negative}`;
+  return `${halves.toFixed(1)} half turns (${deg}°${direction})`;
+}
+
+/** The HUD's lines; `standing`: the clock has not started (the worker's phase is not measured yet). */
+export function hudLines(stats: LiveStats | null, standing: boolean): HudLine[] {
+  const s = stats ?? {
+    time: 0,
+    comHeight: NaN,
+    somersaultDegrees: 0,
+    twistDegrees: 0,
+    action: null,
+    phase: 'platform',
+  };
+  return [
+    { label: 'time', value: `${s.time.toFixed(2)} s` },
+    { label: 'COM height', value: Number.isFinite(s.comHeight) ? `${s.comHeight.toFixed(2)} m` : '–' },
+    { label: 'somersaults', value: rotationText(s.somersaultDegrees, 'forward', 'back') },
+    { label: 'twists', value: rotationText(s.twistDegrees, 'anticlockwise', 'clockwise') },
+    { label: 'action', value: (s.action && DIVING_ACTION_BY_ID.get(s.action)?.label) ?? '–' },
+    { label: 'phase', value: PHASES[standing ? 'platform' : s.phase] },
+  ];
+}

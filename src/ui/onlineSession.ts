@@ -1,0 +1,195 @@
+/**
+ * The online session's driver: connects the worker's client to the store and keeps the frames.
+ * It turns the user's commands (press a pad, start, pause, step, restart, speed, platform) into
+ * worker commands and the worker's answers into store updates; streamed frames go into a
+ * FrameBuffer (and the water-entry watch) that the render loop samples, never into the store.
+ */
+import { DIVING_ACTION_BY_ID } from '../sports/diving/actions';
+import type { DivingActionId } from '../sports/diving/actionIds';
+import type { LinkGeometry } from '../sim/character/geometry';
+import type { SimulationClient } from '../worker/client';
+import type { LiveStats, MotionEventData } from '../worker/protocol';
+import { FrameBuffer } from '../view/interpolate';
+import type { PadPoint, Platform, SessionStore, Speed } from '../state/sessionStore';
+import {
+  clockPaused,
+  clockReported,
+  clockStarted,
+  diveFinished,
+  eventApplied,
+  failed,
+  padPressed,
+  restarting,
+  speedChosen,
+  standingReady,
+} from '../state/sessionUpdates';
+import { EntryWatch } from './entryWatch';
+
+/** ms one Step advances: two frames, about one display frame at 1x */
+export const STEP_MS = 16;
+/** the stand a dive starts with when Start is pressed before any stand */
+export const DEFAULT_FIRST: MotionEventData = { t: 0, action: 'stand-forward', x: 0.5, y: 0 };
+/** s of frames kept for the view (a dive is shorter; the ring bounds memory either way) */
+const FRAME_SECONDS = 65;
+
+export class OnlineSessionDriver {
+  /** the current dive's frames, for the render loop; replaced when the diver changes */
+  frames: FrameBuffer | null = null;
+  geometry: readonly LinkGeometry[] | null = null;
+  entryWatch: EntryWatch | null = null;
+  /** bumped on every new session, so the view knows to set the diver again */
+  generation = 0;
+  /** the mounted 3D view's loop (for the test hook: the simulated time on screen) */
+  view: { readonly time: number } | null = null;
+  private readonly offs: (() => void)[] = [];
+  /** a session being started: later commands wait for it */
+  private starting: Promise<void> = Promise.resolve();
+  private previewInFlight = false;
+  private waitingPreview: {
+    action: DivingActionId;
+    point: PadPoint;
+    resolve: (states: Float32Array | null) => void;
+  } | null = null;
+
+  constructor(
+    readonly client: SimulationClient,
+    readonly store: SessionStore,
+  ) {
+    const set = store.setState;
+    this.offs.push(
+      client.on('ready', (m) => {
+        this.geometry = m.geometry;
+        this.frames = new FrameBuffer(m.geometry.length, FRAME_SECONDS);
+        this.entryWatch = new EntryWatch(m.geometry);
+        this.generation++;
+      }),
+      client.on('frames', (m) => {
+        this.frames?.push(m.t0, m.interval, m.count, m.states);
+        this.entryWatch?.push(m.t0, m.interval, m.count, m.states);
+      }),
+      client.on('clock', (m) => set(clockReported(m, performance.now()))),
+      client.on('finished', (m) =>
+        set(diveFinished(m.report, m.events, this.entryWatch?.entry?.pose ?? null)),
+      ),
+      client.on('error', (m) => set(failed(`simulation error: ${m.message}`))),
+    );
+  }
+
+  private get state() {
+    return this.store.getState();
+  }
+
+  /** A new dive on `platform` with the diver standing after `first`; the clock waits. */
+  restart(platform: Platform = this.state.platform, first?: MotionEventData): Promise<void> {
+    const stand = first ?? this.state.events[0] ?? this.firstStand();
+    this.store.setState(restarting(platform));
+    this.starting = this.client.start(platform, { ...stand, t: 0 }).then(() => {
+      this.client.setSpeed(this.state.speed);
+      this.store.setState(standingReady({ ...stand, t: 0 }));
+    });
+    return this.starting;
+  }
+
+  /** The stand forward at its last pressed point, else the default. */
+  private firstStand(): MotionEventData {
+    const p = this.state.lastPressed['stand-forward'];
+    return p ? { t: 0, action: 'stand-forward', ...p } : DEFAULT_FIRST;
+  }
+
+  setPlatform(platform: Platform): Promise<void> {
+    return this.restart(platform);
+  }
+
+  /** Start the clock of a diver standing ready, or resume a paused dive. */
+  run(): void {
+    const { status } = this.state;
+    if (status !== 'ready' && status !== 'paused') return;
+    this.client.resume();
+    this.store.setState(clockStarted);
+  }
+
+  pause(): void {
+    if (this.state.status !== 'running') return;
+    this.client.pause();
+    this.store.setState(clockPaused);
+  }
+
+  /** Play/pause (Alt+K): starts, pauses or resumes. */
+  togglePlay(): void {
+    if (this.state.status === 'running') this.pause();
+    else this.run();
+  }
+
+  /** Advances a paused (or not yet started) dive by `ms`; resolves with the stats after it. */
+  step(ms: number = STEP_MS): Promise<LiveStats | null> {
+    const { status, stats } = this.state;
+    if (status !== 'ready' && status !== 'paused') return Promise.resolve(null);
+    const target = (stats?.time ?? 0) + Math.round(ms) / 1000;
+    this.store.setState(clockPaused);
+    const reached = new Promise<LiveStats>((resolve) => {
+      const off = this.client.on('clock', (m) => {
+        if (m.stats.time >= target - 1e-6 || m.stats.phase === 'water') {
+          off();
+          resolve(m.stats);
+        }
+      });
+    });
+    this.client.step(ms);
+    return reached;
+  }
+
+  setSpeed(speed: Speed): void {
+    this.client.setSpeed(speed);
+    this.store.setState(speedChosen(speed));
+  }
+
+  /**
+   * A press on a pad at `point`: a stand on a diver standing ready begins the dive with that stand
+   * and starts the clock; otherwise the action is applied at the current simulated time.
+   */
+  async press(action: DivingActionId, point: PadPoint): Promise<void> {
+    await this.starting;
+    const { status } = this.state;
+    const set = this.store.setState;
+    set(padPressed(action, point));
+    if (status === 'loading' || status === 'finished') return;
+    if (status === 'ready') {
+      if (!DIVING_ACTION_BY_ID.get(action)?.facing) return;
+      await this.restart(this.state.platform, { t: 0, action, ...point });
+      this.run();
+      return;
+    }
+    const answer = await this.client.apply(action, point.x, point.y);
+    if ('event' in answer) set(eventApplied(answer.event));
+    else set(failed(`"${DIVING_ACTION_BY_ID.get(action)?.label ?? action}" was refused: ${answer.reason}`));
+  }
+
+  /**
+   * The target pose of `action` at `point` for the inset: previews are coalesced (one in flight;
+   * a newer request replaces a waiting one, whose promise resolves with null).
+   */
+  previewPose(action: DivingActionId, point: PadPoint): Promise<Float32Array | null> {
+    return new Promise((resolve) => {
+      this.waitingPreview?.resolve(null);
+      this.waitingPreview = { action, point, resolve };
+      if (!this.previewInFlight) this.sendPreview();
+    });
+  }
+
+  private sendPreview(): void {
+    const request = this.waitingPreview;
+    this.waitingPreview = null;
+    if (!request) return;
+    this.previewInFlight = true;
+    void this.client.preview(request.action, request.point.x, request.point.y).then((states) => {
+      this.previewInFlight = false;
+      request.resolve(states.length > 0 ? states : null);
+      this.sendPreview();
+    });
+  }
+
+  dispose(): void {
+    for (const off of this.offs) off();
+    this.client.terminate();
+  }
+}

@@ -1,0 +1,76 @@
+/**
+ * A pad's geometry and words: where a press lands in the pad's [0,1]^2 (x to the right, y up),
+ * how the arrow keys move the point, and how an axis reads in words and units
+ * ("x: waist bend 0..60 deg").
+ */
+import { paramValue, type ActionParam } from '../sports/diving/actions';
+import type { PadPoint } from '../state/sessionStore';
+
+/** arrow-key step on a pad, and with Shift */
+export const KEY_STEP = 0.05;
+export const BIG_KEY_STEP = 0.25;
+/** where a pad's point starts before anything was pressed on it */
+export const PAD_CENTRE: PadPoint = { x: 0.5, y: 0.5 };
+
+export const clampUnit = (u: number): number => (Number.isFinite(u) ? Math.min(1, Math.max(0, u)) : 0.5);
+
+/** Rounds a coordinate to 1/1000 so keyboard steps do not collect float noise. */
+const tidy = (u: number): number => Math.round(u * 1000) / 1000;
+
+/** The pad point under a pointer at (clientX, clientY) over a pad occupying `rect` on the page. */
+export function pointOnPad(
+  clientX: number,
+  clientY: number,
+  rect: { left: number; top: number; width: number; height: number },
+): PadPoint {
+  const x = rect.width > 0 ? (clientX - rect.left) / rect.width : 0.5;
+  const y = rect.height > 0 ? 1 - (clientY - rect.top) / rect.height : 0.5;
+  return { x: tidy(clampUnit(x)), y: tidy(clampUnit(y)) };
+}
+
+/** Where a pad point is drawn, as fractions of the pad's width and height from its top left. */
+export const padPosition = (p: PadPoint): { left: number; top: number } => ({ left: p.x, top: 1 - p.y });
+
+/** The point after an arrow key (null for any other key); Shift takes bigger steps. */
+export function pointAfterKey(p: PadPoint, key: string, shift: boolean): PadPoint | null {
+  const d = shift ? BIG_KEY_STEP : KEY_STEP;
+  const moves: Record<string, [number, number]> = {
+    ArrowLeft: [-d, 0],
+    ArrowRight: [d, 0],
+    ArrowUp: [0, d],
+    ArrowDown: [0, -d],
+    Home: [-1, 0],
+    End: [1, 0],
+    PageUp: [0, 1],
+    PageDown: [0, -1],
+  };
+  const m = moves[key];
+  return m ? { x: tidy(clampUnit(p.x + m[0])), y: tidy(clampUnit(p.y + m[1])) } : null;
+}
+
+const formatNumber = (v: number): string => {
+  const r = Math.round(v * 100) / 100;
+  return Object.is(r, -0) ? '0' : String(r);
+};
+
+/** "x: waist bend 0..60 deg", or "x: not used" for an action without that parameter. */
+export function axisText(axis: 'x' | 'y', param: ActionParam | null): string {
+  if (!param) return `${axis}: not used`;
+  return `${axis}: ${param.meaning} ${formatNumber(param.from)}..${formatNumber(param.to)} ${param.unit}`;
+}
+
+/** A parameter's value at u in words, e.g. "24 deg" (null without the parameter). */
+export function valueText(param: ActionParam | null, u: number): string | null {
+  if (!param) return null;
+  const v = paramValue(param, u);
+  const digits = param.unit === 's' ? 2 : 0;
+  return `${formatNumber(Number(v.toFixed(digits)))} ${param.unit}`;
+}
+
+/** A point in words: "x 24 deg, y 0.3 s" (the used axes only). */
+export function pointText(point: PadPoint, x: ActionParam | null, y: ActionParam | null): string {
+  const parts = [x && `x ${valueText(x, point.x)}`, y && `y ${valueText(y, point.y)}`].filter(
+    (p): p is string => !!p,
+  );
+  return parts.length ? parts.join(', ') : 'no parameters';
+}

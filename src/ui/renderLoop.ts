@@ -1,0 +1,103 @@
+/**
+ * The 3D view's frame loop: every animation frame it advances the shown simulated time, samples
+ * the driver's frame buffer there (interpolating between the worker's 8 ms frames at the
+ * display's rate), poses the diver and draws. It reads the store with getState/subscribe, never
+ * through React; a splash starts when the shown time reaches the water entry. It draws only when
+ * something changed (the pose, the camera, a splash, the size), to leave the CPU to the worker.
+ */
+import { createDiveScene, type DiveScene } from '../view/scene';
+import type { SessionStore } from '../state/sessionStore';
+import { DisplayClock } from './displayClock';
+import type { OnlineSessionDriver } from './onlineSession';
+
+/** s after the entry during which the splash animates */
+const SPLASH_SECONDS = 2.5;
+/** m/s: an entry this fast or faster makes the biggest splash */
+const FULL_SPLASH_SPEED = 16;
+
+export class DiveRenderLoop {
+  readonly scene: DiveScene;
+  private readonly clock = new DisplayClock();
+  private pose: Float32Array | null = null;
+  private generation = -1;
+  private frameRequest = 0;
+  private lastWall = 0;
+  private shownTime = NaN;
+  /** wall ms the splash started */
+  private splashedAt: number | null = null;
+  private dirty = true;
+  private readonly offs: (() => void)[] = [];
+
+  constructor(
+    canvas: HTMLCanvasElement,
+    private readonly driver: OnlineSessionDriver,
+    private readonly store: SessionStore,
+  ) {
+    const s = store.getState();
+    this.scene = createDiveScene(canvas, { platform: s.platform });
+    this.scene.setCamera(s.camera);
+    this.offs.push(
+      store.subscribe((next, prev) => {
+        if (next.camera !== prev.camera) this.scene.setCamera(next.camera);
+        if (next.platform !== prev.platform) this.scene.setPlatform(next.platform);
+        this.dirty = true;
+      }),
+    );
+    const redraw = () => (this.dirty = true);
+    canvas.addEventListener('pointermove', redraw);
+    canvas.addEventListener('wheel', redraw, { passive: true });
+    this.offs.push(() => {
+      canvas.removeEventListener('pointermove', redraw);
+      canvas.removeEventListener('wheel', redraw);
+    });
+    this.frameRequest = requestAnimationFrame(this.tick);
+  }
+
+  resize(width: number, height: number): void {
+    this.scene.resize(width, height);
+    this.dirty = true;
+  }
+
+  /** The simulated time on screen (s). */
+  get time(): number {
+    return this.shownTime;
+  }
+
+  private readonly tick = (wallMs: number): void => {
+    this.frameRequest = requestAnimationFrame(this.tick);
+    const wallDt = this.lastWall ? (wallMs - this.lastWall) / 1000 : 0;
+    this.lastWall = wallMs;
+    const { driver, scene } = this;
+    const frames = driver.frames;
+    if (!frames || !driver.geometry) return;
+    if (driver.generation !== this.generation) {
+      this.generation = driver.generation;
+      scene.setDiver(driver.geometry);
+      this.pose = new Float32Array(frames.frameSize);
+      this.clock.time = 0;
+      this.splashedAt = null;
+      this.dirty = true;
+    }
+    const { status, speed, camera } = this.store.getState();
+    const t = this.clock.advance(wallDt, frames.latestTime, status === 'running', speed, 0.008);
+    const entry = driver.entryWatch?.entry;
+    if (entry && this.splashedAt === null && t >= entry.time) {
+      this.splashedAt = wallMs;
+      const { pelvis } = entry.pose;
+      scene.splash({ x: pelvis[0], z: pelvis[2] }, Math.min(1, entry.speed / FULL_SPLASH_SPEED));
+    }
+    const splashing = this.splashedAt !== null && wallMs - this.splashedAt < SPLASH_SECONDS * 1000;
+    if (t !== this.shownTime || this.dirty || splashing || camera === 'orbit' || camera === 'follow') {
+      if (this.pose && frames.sample(t, this.pose)) scene.setPose(this.pose);
+      scene.render();
+      this.shownTime = t;
+      this.dirty = false;
+    }
+  };
+
+  dispose(): void {
+    cancelAnimationFrame(this.frameRequest);
+    for (const off of this.offs) off();
+    this.scene.dispose();
+  }
+}

@@ -1,0 +1,57 @@
+/**
+ * The test hook: `window.__ap` gives browser tests (and the curious, from the console) the
+ * session's driver, its worker client and the store, plus two helpers:
+ *   __ap.stepTo(t)  pauses the dive and advances it to simulated time t (s), exactly, resolving
+ *                   with the live numbers there; a press on a pad then applies at t;
+ *   __ap.state()    the store's current state.
+ * It changes nothing by itself; normal use never touches it.
+ */
+import type { LiveStats } from '../worker/protocol';
+import type { SessionState } from '../state/sessionStore';
+import type { OnlineSessionDriver } from './onlineSession';
+
+export interface TestHook {
+  readonly driver: OnlineSessionDriver;
+  readonly client: OnlineSessionDriver['client'];
+  readonly store: OnlineSessionDriver['store'];
+  state(): SessionState;
+  stepTo(t: number): Promise<LiveStats | null>;
+  /** ms after navigation when the palette could first be pressed */
+  readyAt: number | null;
+}
+
+declare global {
+  interface Window {
+    __ap?: TestHook;
+  }
+}
+
+export function installTestHook(driver: OnlineSessionDriver): TestHook {
+  const hook: TestHook = {
+    driver,
+    client: driver.client,
+    store: driver.store,
+    state: () => driver.store.getState(),
+    async stepTo(t) {
+      driver.pause();
+      const stopped = await new Promise<LiveStats>((resolve) => {
+        const off = driver.client.on('clock', (m) => {
+          if (m.running) return;
+          off();
+          resolve(m.stats);
+        });
+      });
+      const ms = Math.round((t - stopped.time) * 1000);
+      return ms > 0 ? driver.step(ms) : stopped;
+    },
+    readyAt: null,
+  };
+  const off = driver.store.subscribe((s) => {
+    if (s.status === 'ready' && hook.readyAt === null) {
+      hook.readyAt = performance.now();
+      off();
+    }
+  });
+  window.__ap = hook;
+  return hook;
+}

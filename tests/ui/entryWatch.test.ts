@@ -1,0 +1,65 @@
+/** The water-entry watch on streamed frames, and the inset's side-view figure, on the real diver. */
+import { describe, expect, it } from 'vitest';
+import { OnlineSession, PosePreview } from '../../src/worker/session';
+import { EntryWatch } from '../../src/ui/entryWatch';
+import { convexHull, sideFigure } from '../../src/ui/insetFigure';
+
+describe('EntryWatch', () => {
+  it('finds the first water contact of a dive in its frames, as the pool does, with the pose there', () => {
+    const session = new OnlineSession(5, { t: 0, action: 'stand-forward', x: 0.9, y: 0 });
+    const watch = new EntryWatch(session.geometry);
+    const events = [
+      { t: 0.4, action: 'crouch-arms-up', x: 1, y: 0.2 },
+      { t: 0.9, action: 'takeoff-forward', x: 0.4, y: 1 },
+      { t: 1.3, action: 'straight-extend', x: 0.2, y: 0.3 },
+    ] as const;
+    const feed = () => {
+      const f = session.takeFrames();
+      if (f) watch.push(f.t0, f.interval, f.count, f.states);
+    };
+    for (const e of events) {
+      while (session.time < e.t - 1e-9) session.step();
+      session.apply(e.action, e.x, e.y);
+      feed();
+    }
+    while (!session.over) {
+      session.step();
+      if (session.simulation.stepCount % 40 === 0) feed();
+    }
+    feed();
+    const contact = session.simulation.pool.moments.firstWaterContact!;
+    expect(watch.entry).not.toBeNull();
+    expect(watch.entry!.time).toBeGreaterThanOrEqual(contact - 1e-9);
+    expect(watch.entry!.time).toBeLessThan(contact + 0.008 + 1e-9);
+    // head first, coming down fast
+    expect(watch.entry!.pose.head[1]).toBeLessThan(watch.entry!.pose.feet[1]);
+    expect(watch.entry!.speed).toBeGreaterThan(5);
+    expect(session.report().code).toBe('101A');
+  });
+});
+
+describe('the inset figure', () => {
+  it('wraps points in their convex hull', () => {
+    const hull = convexHull([
+      [0, 0],
+      [1, 0],
+      [1, 1],
+      [0, 1],
+      [0.5, 0.5],
+    ]);
+    expect(hull).toHaveLength(4);
+    expect(hull).not.toContainEqual([0.5, 0.5]);
+  });
+
+  it('draws a standing diver upright and a tuck compact, seen from the side', () => {
+    const preview = new PosePreview();
+    const geometry = new OnlineSession(10, { t: 0, action: 'stand-forward', x: 0.5, y: 0 }).geometry;
+    const stand = sideFigure(geometry, preview.pose('stand-forward', 0.5, 0));
+    const tuck = sideFigure(geometry, preview.pose('tuck', 0, 0.5));
+    const height = (f: typeof stand) => f.bounds[3] - f.bounds[1];
+    expect(height(stand)).toBeGreaterThan(1.6);
+    expect(height(stand)).toBeLessThan(2.1);
+    expect(height(tuck)).toBeLessThan(height(stand) * 0.75);
+    expect(stand.parts.filter((p) => p.kind === 'circle' && p.link === 'head')).toHaveLength(1);
+  });
+});
