@@ -1,0 +1,9 @@
+/**
+ * The 3D view's public surface: the scene (createDiveScene), frame interpolation for the render
+ * loop (FrameBuffer, PlaybackClock, interpolateFrames) and the palettes.
+ */
+export { createDiveScene, type CameraPreset, type DiveScene, type DiveSceneOptions } from './scene';
+export { FrameBuffer, interpolateFrames, slerpQuaternion } from './interpolate';
+export { PlaybackClock } from './playbackClock';
+export { CAMERA_PRESETS } from './cameraFraming';
+export { HIGH_CONTRAST_PALETTE, PALETTE, linkColor, type Palette } from './colors';

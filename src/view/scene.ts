@@ -1,0 +1,266 @@
+/**
+ * The 3D view of a platform dive: the diving tower (the active platform exactly where the physics
+ * has it, the other beside it), the pool, a sky, a sun with shadows and a sky-lit environment, the
+ * diver drawn from the worker's link geometry and posed from its frames, four cameras and an
+ * entry splash. Plain three.js, mounted on a canvas by the UI; the render loop calls setPose and
+ * render directly (never through React state). Metres and seconds; world frame y up, the water
+ * surface y = 0, the platform's front edge at z = 0, the water towards +z, x the diver's left.
+ */
+import {
+  Fog,
+  NeutralToneMapping,
+  PCFShadowMap,
+  PerspectiveCamera,
+  PMREMGenerator,
+  Scene,
+  Vector3,
+  WebGLRenderer,
+  type WebGLRenderTarget,
+} from 'three';
+import type { LinkGeometry } from '../sim/character/geometry';
+import { HIGH_CONTRAST_PALETTE, PALETTE, type Palette } from './colors';
+import {
+  CAMERA_FOV,
+  frontFraming,
+  followFraming,
+  orbitStart,
+  sideFraming,
+  standingCentre,
+  type CameraPreset,
+  type Framing,
+} from './cameraFraming';
+import { DiverModel } from './diverModel';
+import { createLights } from './lights';
+import { OrbitControl } from './orbitControl';
+import { createPool } from './pool';
+import { createSky, SKY_RADIUS } from './sky';
+import { Splash } from './splash';
+import { createTower, type Tower } from './tower';
+
+export type { CameraPreset } from './cameraFraming';
+
+export interface DiveSceneOptions {
+  /** the platform the physics uses (m) */
+  platform: 5 | 10;
+  /** keep the drawing buffer after presenting, for canvas read-back (toDataURL, video capture) */
+  preserveDrawingBuffer?: boolean;
+}
+
+export interface DiveScene {
+  /** three's objects, for exporters and tests; do not replace them */
+  readonly renderer: WebGLRenderer;
+  readonly scene: Scene;
+  readonly camera: PerspectiveCamera;
+  readonly platform: 5 | 10;
+  readonly cameraPreset: CameraPreset;
+  /** The diver's links, in the order of the bodies in a frame; masses (kg) refine 'follow'. */
+  setDiver(geometry: readonly LinkGeometry[], masses?: readonly number[]): void;
+  /** Places every link from the frame starting at states[offset] (bodies * 7 numbers). */
+  setPose(states: ArrayLike<number>, offset?: number): void;
+  setCamera(preset: CameraPreset): void;
+  /** Moves the active platform (and the tower round it) to the other height. */
+  setPlatform(platform: 5 | 10): void;
+  /** The drawn diver's centre of mass (m, world frame), or null before the first pose. */
+  diverCentre(): [number, number, number] | null;
+  /** CSS pixels; the drawing buffer gets them times the pixel ratio (at most 2). */
+  resize(width: number, height: number): void;
+  render(): void;
+  /** A splash on the surface at (x, z); strength in [0, 1] (0: a clean entry, 1: a big splash). */
+  splash(position: { readonly x: number; readonly y?: number; readonly z: number }, strength: number): void;
+  setHighContrast(on: boolean): void;
+  dispose(): void;
+}
+
+/** drawing-buffer pixels per CSS pixel, at most */
+const MAX_PIXEL_RATIO = 2;
+/** s: time constant of the follow camera's smoothing (short: the centre of mass moves smoothly; this only softens small timeline jumps) */
+const FOLLOW_SMOOTHING = 0.03;
+/** m: a jump this large snaps the follow camera instead of gliding */
+const FOLLOW_SNAP = 4;
+/** s: the longest time step the effects take (after a hidden tab, a breakpoint) */
+const MAX_DT = 0.1;
+/** m */
+const FOG_NEAR = 60;
+const FOG_FAR = 280;
+
+export function createDiveScene(canvas: HTMLCanvasElement, options: DiveSceneOptions): DiveScene {
+  const renderer = new WebGLRenderer({
+    canvas,
+    antialias: true,
+    preserveDrawingBuffer: options.preserveDrawingBuffer ?? false,
+    powerPreference: 'high-performance',
+  });
+  const pixelRatio = () => Math.min(MAX_PIXEL_RATIO, globalThis.devicePixelRatio || 1);
+  renderer.setPixelRatio(pixelRatio());
+  renderer.shadowMap.enabled = true;
+  renderer.shadowMap.type = PCFShadowMap;
+  renderer.toneMapping = NeutralToneMapping;
+  renderer.toneMappingExposure = 1;
+
+  const scene = new Scene();
+  const camera = new PerspectiveCamera(CAMERA_FOV, 4 / 3, 0.1, 2 * SKY_RADIUS);
+  const fog = new Fog(0xffffff, FOG_NEAR, FOG_FAR);
+  scene.fog = fog;
+
+  const sky = createSky();
+  const lights = createLights();
+  const pool = createPool();
+  const splash = new Splash();
+  scene.add(sky.mesh, lights.object, pool.object, splash.object);
+  let platform: 5 | 10 = options.platform;
+  let tower: Tower = createTower(platform);
+  scene.add(tower.object);
+  lights.aim(platform);
+
+  // the environment map: the sky dome alone, prefiltered
+  const pmrem = new PMREMGenerator(renderer);
+  const environmentScene = new Scene();
+  environmentScene.add(sky.makeCopy());
+  let environment: WebGLRenderTarget | null = null;
+
+  let palette: Palette = PALETTE;
+  let diver: DiverModel | null = null;
+
+  const applyPalette = (): void => {
+    sky.setPalette(palette);
+    lights.setPalette(palette);
+    pool.setPalette(palette);
+    tower.setPalette(palette);
+    splash.setPalette(palette);
+    diver?.setPalette(palette);
+    fog.color.setHex(palette.skyGround);
+    scene.environmentIntensity = palette.environmentIntensity;
+    environment?.dispose();
+    environment = pmrem.fromScene(environmentScene, 0.02);
+    scene.environment = environment.texture;
+  };
+  applyPalette();
+
+  // cameras
+  const orbit = new OrbitControl(camera, canvas);
+  let preset: CameraPreset = 'side';
+  const followTarget = new Vector3(...standingCentre(platform));
+  const com = new Vector3();
+  let followFresh = true;
+  const place = (f: Framing): void => {
+    camera.position.set(...f.position);
+    camera.lookAt(f.target[0], f.target[1], f.target[2]);
+  };
+  const frame = (): void => {
+    const aspect = camera.aspect;
+    if (preset === 'side') place(sideFraming(platform, aspect, camera.fov));
+    else if (preset === 'front') place(frontFraming(platform, aspect, camera.fov));
+    else if (preset === 'follow') updateFollow(0);
+  };
+  const updateFollow = (dt: number): void => {
+    if (diver?.hasPose) diver.centreOfMass(com);
+    else com.set(...standingCentre(platform));
+    if (followFresh || dt <= 0 || followTarget.distanceTo(com) > FOLLOW_SNAP) followTarget.copy(com);
+    else followTarget.lerp(com, 1 - Math.exp(-dt / FOLLOW_SMOOTHING));
+    followFresh = false;
+    place(followFraming([followTarget.x, followTarget.y, followTarget.z]));
+  };
+
+  const setCamera = (next: CameraPreset): void => {
+    if (next === 'orbit') {
+      if (preset !== 'orbit') {
+        const start = orbitStart(platform, camera.aspect, camera.fov);
+        orbit.set(start.position, start.target);
+      }
+      orbit.attach();
+    } else orbit.detach();
+    if (next === 'follow' && preset !== 'follow') followFresh = true;
+    preset = next;
+    frame();
+  };
+
+  const resize = (width: number, height: number): void => {
+    const w = Math.max(1, Math.floor(width));
+    const h = Math.max(1, Math.floor(height));
+    renderer.setPixelRatio(pixelRatio());
+    renderer.setSize(w, h, false);
+    camera.aspect = w / h;
+    camera.updateProjectionMatrix();
+    frame();
+  };
+  resize(canvas.clientWidth || canvas.width, canvas.clientHeight || canvas.height);
+  frame();
+
+  let lastRender = 0;
+  let disposed = false;
+
+  return {
+    renderer,
+    scene,
+    camera,
+    get platform() {
+      return platform;
+    },
+    get cameraPreset() {
+      return preset;
+    },
+    setDiver(geometry, masses) {
+      diver?.dispose();
+      diver = new DiverModel(geometry, palette, masses);
+      scene.add(diver.root);
+      followFresh = true;
+    },
+    setPose(states, offset = 0) {
+      diver?.setPose(states, offset);
+    },
+    setCamera,
+    setPlatform(next) {
+      if (next === platform) return;
+      platform = next;
+      tower.dispose();
+      tower = createTower(platform);
+      tower.setPalette(palette);
+      scene.add(tower.object);
+      lights.aim(platform);
+      if (preset === 'orbit') {
+        const start = orbitStart(platform, camera.aspect, camera.fov);
+        orbit.set(start.position, start.target);
+      }
+      followFresh = true;
+      frame();
+    },
+    diverCentre() {
+      if (!diver?.hasPose) return null;
+      return diver.centreOfMass(com).toArray();
+    },
+    resize,
+    render() {
+      if (disposed) return;
+      const now = performance.now();
+      const dt = lastRender > 0 ? Math.min(MAX_DT, (now - lastRender) / 1000) : 0;
+      lastRender = now;
+      splash.update(dt);
+      if (preset === 'follow') updateFollow(dt);
+      renderer.render(scene, camera);
+    },
+    splash(position, strength) {
+      splash.start(position.x, position.z, strength);
+    },
+    setHighContrast(on) {
+      const next = on ? HIGH_CONTRAST_PALETTE : PALETTE;
+      if (next === palette) return;
+      palette = next;
+      applyPalette();
+    },
+    dispose() {
+      if (disposed) return;
+      disposed = true;
+      orbit.detach();
+      diver?.dispose();
+      tower.dispose();
+      pool.dispose();
+      sky.dispose();
+      splash.dispose();
+      lights.dispose();
+      environment?.dispose();
+      pmrem.dispose();
+      scene.environment = null;
+      renderer.dispose();
+    },
+  };
+}
