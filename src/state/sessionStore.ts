@@ -9,7 +9,7 @@ import type { DivingActionId } from '../sports/diving/actionIds';
 import type { Facing } from '../sports/diving/actions';
 import type { MotionReport } from '../analysis/report';
 import type { LiveStats, MotionEventData } from '../worker/protocol';
-import type { CameraPreset } from '../view/scene';
+import type { CameraPreset } from '../view';
 
 /**
  * loading: the worker is (re)starting the session; ready: the diver stands on the platform and the
@@ -22,8 +22,6 @@ export type Platform = 5 | 10;
 export const SPEEDS = [1, 0.5, 0.25, 0.1] as const;
 export type Speed = (typeof SPEEDS)[number];
 export type { CameraPreset };
-/** the 3D view's camera presets, in the order of their buttons */
-export const CAMERA_PRESETS: readonly CameraPreset[] = ['side', 'front', 'follow', 'orbit'];
 
 /** A point on a pad, each coordinate in [0, 1], y up. */
 export interface PadPoint {

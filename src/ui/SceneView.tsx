@@ -3,7 +3,7 @@
  * inset, the camera presets, the notices and, at the end, the result card.
  */
 import { useEffect, useRef } from 'react';
-import { CAMERA_PRESETS } from '../state/sessionStore';
+import { CAMERA_PRESETS } from '../view';
 import { useDriver, useSession } from './driverContext';
 import { Hud } from './Hud';
 import { Inset } from './Inset';
@@ -19,17 +19,35 @@ export function SceneView() {
   useEffect(() => {
     const canvas = canvasRef.current;
     if (!canvas) return;
-    const loop = new DiveRenderLoop(canvas, driver, driver.store);
-    driver.view = loop;
-    const observer = new ResizeObserver(([entry]) => {
-      const { width, height } = entry.contentRect;
-      loop.resize(width, height);
-    });
-    observer.observe(canvas);
+    let loop: DiveRenderLoop | null = null;
+    let observer: ResizeObserver | null = null;
+    let cancelled = false;
+    const begin = () => {
+      if (cancelled) return;
+      const view = new DiveRenderLoop(canvas, driver, driver.store);
+      loop = view;
+      driver.view = view;
+      observer = new ResizeObserver(([entry]) =>
+        view.resize(entry.contentRect.width, entry.contentRect.height),
+      );
+      observer.observe(canvas);
+    };
+    // The 3D view is built once the palette can be pressed and has been painted: on a software
+    // renderer its first frame (shader compilation) can hold the page for seconds, and the worker's
+    // "ready" should not wait behind it.
+    const whenPressable = () => {
+      if (driver.store.getState().status === 'loading') return;
+      off();
+      requestAnimationFrame(() => setTimeout(begin, 0));
+    };
+    const off = driver.store.subscribe(whenPressable);
+    whenPressable();
     return () => {
-      observer.disconnect();
-      if (driver.view === loop) driver.view = null;
-      loop.dispose();
+      cancelled = true;
+      off();
+      observer?.disconnect();
+      if (loop && driver.view === loop) driver.view = null;
+      loop?.dispose();
     };
   }, [driver]);
 

@@ -9,7 +9,7 @@ import type { DivingActionId } from '../sports/diving/actionIds';
 import type { LinkGeometry } from '../sim/character/geometry';
 import type { SimulationClient } from '../worker/client';
 import type { LiveStats, MotionEventData } from '../worker/protocol';
-import { FrameBuffer } from '../view/interpolate';
+import { FrameBuffer } from '../view';
 import type { PadPoint, Platform, SessionStore, Speed } from '../state/sessionStore';
 import {
   clockPaused,

@@ -3,11 +3,12 @@
  * the driver's frame buffer there (interpolating between the worker's 8 ms frames at the
  * display's rate), poses the diver and draws. It reads the store with getState/subscribe, never
  * through React; a splash starts when the shown time reaches the water entry. It draws only when
- * something changed (the pose, the camera, a splash, the size), to leave the CPU to the worker.
+ * something changed (the pose, the camera, a splash, the size), paced so a slow renderer leaves
+ * the page and the worker time to run.
  */
-import { createDiveScene, type DiveScene } from '../view/scene';
+import { createDiveScene, PlaybackClock, type DiveScene } from '../view';
 import type { SessionStore } from '../state/sessionStore';
-import { DisplayClock } from './displayClock';
+import { FramePacer } from './framePacing';
 import type { OnlineSessionDriver } from './onlineSession';
 
 /** s after the entry during which the splash animates */
@@ -17,7 +18,10 @@ const FULL_SPLASH_SPEED = 16;
 
 export class DiveRenderLoop {
   readonly scene: DiveScene;
-  private readonly clock = new DisplayClock();
+  private readonly clock = new PlaybackClock();
+  private readonly pacer = new FramePacer();
+  /** CSS pixels of the canvas */
+  private size = { width: 1, height: 1 };
   private pose: Float32Array | null = null;
   private generation = -1;
   private frameRequest = 0;
@@ -26,6 +30,8 @@ export class DiveRenderLoop {
   /** wall ms the splash started */
   private splashedAt: number | null = null;
   private dirty = true;
+  /** performance.now() of the last frame drawn, until the next animation frame measures it */
+  private drawnAt: number | null = null;
   private readonly offs: (() => void)[] = [];
 
   constructor(
@@ -54,7 +60,8 @@ export class DiveRenderLoop {
   }
 
   resize(width: number, height: number): void {
-    this.scene.resize(width, height);
+    this.size = { width, height };
+    this.scene.resize(width * this.pacer.scale, height * this.pacer.scale);
     this.dirty = true;
   }
 
@@ -74,12 +81,13 @@ export class DiveRenderLoop {
       this.generation = driver.generation;
       scene.setDiver(driver.geometry);
       this.pose = new Float32Array(frames.frameSize);
-      this.clock.time = 0;
+      this.clock.reset();
       this.splashedAt = null;
       this.dirty = true;
     }
     const { status, speed, camera } = this.store.getState();
-    const t = this.clock.advance(wallDt, frames.latestTime, status === 'running', speed, 0.008);
+    // stopped (ready, paused, stepped, finished): no lag, the drawn time eases to the newest frame
+    const t = this.clock.advance(wallDt, frames.latestTime, status === 'running' ? speed : 0);
     const entry = driver.entryWatch?.entry;
     if (entry && this.splashedAt === null && t >= entry.time) {
       this.splashedAt = wallMs;
@@ -87,9 +95,18 @@ export class DiveRenderLoop {
       scene.splash({ x: pelvis[0], z: pelvis[2] }, Math.min(1, entry.speed / FULL_SPLASH_SPEED));
     }
     const splashing = this.splashedAt !== null && wallMs - this.splashedAt < SPLASH_SECONDS * 1000;
-    if (t !== this.shownTime || this.dirty || splashing || camera === 'orbit' || camera === 'follow') {
+    // a drawn frame costs from its draw to the next animation frame: the browser composites the
+    // canvas in between (with software compositing it reads every pixel back)
+    const now = performance.now();
+    if (this.drawnAt !== null && this.pacer.drew(now, now - this.drawnAt))
+      this.resize(this.size.width, this.size.height);
+    this.drawnAt = null;
+    const changed =
+      t !== this.shownTime || this.dirty || splashing || camera === 'orbit' || camera === 'follow';
+    if (changed && this.pacer.due(now)) {
       if (this.pose && frames.sample(t, this.pose)) scene.setPose(this.pose);
       scene.render();
+      this.drawnAt = now;
       this.shownTime = t;
       this.dirty = false;
     }

@@ -50,13 +50,24 @@ export async function launchChromium(): Promise<Browser> {
   };
 }
 
+/**
+ * Chromium's own performance note when, with --disable-gpu, the compositor reads every WebGL frame
+ * back to the CPU (software compositing of the software-rendered canvas): a property of the test
+ * browser's set-up, not of the page, and absent with GPU compositing.
+ */
+const SOFTWARE_COMPOSITING_NOTE =
+  /GL Driver Message \(OpenGL, Performance, .*\): GPU stall due to ReadPixels/;
+
 /** Console errors and warnings, uncaught page errors and failed requests of a page, as they happen. */
 export function collectProblems(page: Page): string[] {
   const problems: string[] = [];
   page.on('console', (m) => {
-    if (m.type() === 'error' || m.type() === 'warning') problems.push(`console ${m.type()}: ${m.text()}`);
+    if (m.type() !== 'error' && m.type() !== 'warning') return;
+    if (!SOFTWARE_COMPOSITING_NOTE.test(m.text())) problems.push(`console ${m.type()}: ${m.text()}`);
   });
   page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
-  page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()} ${r.failure()?.errorText ?? ''}`));
+  page.on('requestfailed', (r) =>
+    problems.push(`request failed: ${r.url()} ${r.failure()?.errorText ?? ''}`),
+  );
   return problems;
 }

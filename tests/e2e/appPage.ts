@@ -1,0 +1,93 @@
+/**
+ * The app in a browser page, for the browser tests: open it at a window size, wait for the diver
+ * standing ready, press a pad at a point of its [0,1]^2 with the mouse (y up), read the session's
+ * state through the test hook (window.__ap, src/ui/testHook.ts), and check a screenshot is a
+ * drawn scene rather than a blank canvas.
+ */
+import { expect } from 'vitest';
+import type { BrowserContext, Page } from 'playwright-core';
+import type { SessionState, SessionStatus } from '../../src/state/sessionStore';
+import { collectProblems } from './browser';
+
+export interface AppPage {
+  readonly page: Page;
+  /** console errors and warnings, page errors and failed requests so far */
+  readonly problems: string[];
+}
+
+export async function openApp(
+  context: BrowserContext,
+  url: string,
+  width: number,
+  height: number,
+): Promise<AppPage> {
+  const page = await context.newPage();
+  const problems = collectProblems(page);
+  await page.setViewportSize({ width, height });
+  await page.goto(url);
+  await waitForStatus(page, 'ready');
+  return { page, problems };
+}
+
+/** Waits for the 3D view's first drawn frame (it is built after the palette is ready). */
+export async function waitForView(page: Page, timeout = 60_000): Promise<void> {
+  await page.waitForFunction(() => Number.isFinite(window.__ap?.driver.view?.time), null, {
+    timeout,
+    polling: 50,
+  });
+}
+
+export const sessionState = (page: Page): Promise<SessionState> => page.evaluate(() => window.__ap!.state());
+
+export async function waitForStatus(page: Page, status: SessionStatus, timeout = 30_000): Promise<void> {
+  await page.waitForFunction((s) => window.__ap?.state().status === s, status, { timeout, polling: 20 });
+}
+
+/** The pad of an action, by its accessible name. */
+export const pad = (page: Page, label: string) => page.getByRole('button', { name: label, exact: true });
+
+/** Presses the pad of `label` at (x, y) in its [0,1]^2, y up, with the mouse. */
+export async function pressPad(page: Page, label: string, x: number, y: number): Promise<void> {
+  const box = await pad(page, label).boundingBox();
+  if (!box) throw new Error(`no pad "${label}" on the page`);
+  await page.mouse.move(box.x + x * box.width, box.y + (1 - y) * box.height);
+  await page.mouse.down();
+  await page.mouse.up();
+}
+
+/** Statistics of a PNG's pixels, decoded in the page: distinct colours and the spread of brightness. */
+export async function imageStats(
+  page: Page,
+  png: Buffer,
+): Promise<{ colours: number; brightnessSpread: number }> {
+  return page.evaluate(async (base64) => {
+    const image = new Image();
+    image.src = `data:image/png;base64,${base64}`;
+    await image.decode();
+    const canvas = document.createElement('canvas');
+    canvas.width = image.width;
+    canvas.height = image.height;
+    const g = canvas.getContext('2d')!;
+    g.drawImage(image, 0, 0);
+    const data = g.getImageData(0, 0, canvas.width, canvas.height).data;
+    const colours = new Set<number>();
+    let sum = 0;
+    let sum2 = 0;
+    const n = data.length / 4;
+    for (let i = 0; i < data.length; i += 4) {
+      colours.add((data[i] << 16) | (data[i + 1] << 8) | data[i + 2]);
+      const b = 0.2126 * data[i] + 0.7152 * data[i + 1] + 0.0722 * data[i + 2];
+      sum += b;
+      sum2 += b * b;
+    }
+    return { colours: colours.size, brightnessSpread: Math.sqrt(Math.max(0, sum2 / n - (sum / n) ** 2)) };
+  }, png.toString('base64'));
+}
+
+/** The canvas shows a scene: many colours and real contrast (a blank or cleared canvas has neither). */
+export async function expectSceneDrawn(page: Page, screenshotPath: string): Promise<void> {
+  const png = await page.locator('canvas.scene-canvas').screenshot({ path: screenshotPath });
+  const stats = await imageStats(page, png);
+  expect(stats.colours).toBeGreaterThan(200);
+  expect(stats.brightnessSpread).toBeGreaterThan(15);
+}

@@ -1,0 +1,205 @@
+/**
+ * The online mode in headless Chromium: the page opens cleanly and draws the scene at both ends of
+ * the supported window sizes, a dive pressed on the palette at chosen points and times ends in the
+ * water with a result card, one pad works by keyboard alone, and the worker's simulated clock keeps
+ * up with the wall clock. Screenshots and measurements go to test-results/.
+ */
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { launchChromium, type Browser } from './browser';
+import {
+  expectSceneDrawn,
+  openApp,
+  pad,
+  pressPad,
+  sessionState,
+  waitForStatus,
+  waitForView,
+} from './appPage';
+import { recordMeasurement, RESULTS_DIR } from './measurements';
+
+const url = inject('appUrl');
+let browser: Browser;
+
+beforeAll(async () => {
+  browser = await launchChromium();
+});
+afterAll(async () => {
+  await browser?.close();
+});
+
+describe('the online mode in a browser', () => {
+  it('opens without console errors, can be pressed soon, and draws the scene (1920x1080 and 1024x768)', async () => {
+    const firstPress: Record<string, { paletteReadyMs: number; pageAnswersMs: number; viewDrawnMs: number }> =
+      {};
+    for (const [width, height] of [
+      [1920, 1080],
+      [1024, 768],
+    ]) {
+      const { page, problems } = await openApp(browser.context, url, width, height);
+      // openApp waited for the diver standing ready: the palette could be pressed from readyAt on,
+      // and a press is handled once the page answers (a software renderer's first frame can hold
+      // it for seconds)
+      const answersAt = await page.evaluate(() => performance.now());
+      await waitForView(page);
+      const [readyAt, viewAt] = await page.evaluate(() => [window.__ap!.readyAt!, performance.now()]);
+      firstPress[`${width}x${height}`] = {
+        paletteReadyMs: Math.round(readyAt),
+        pageAnswersMs: Math.round(answersAt),
+        viewDrawnMs: Math.round(viewAt),
+      };
+      // every pad is on screen, none cut off
+      for (const label of ['stand forward', 'takeoff backward', 'tuck', 'straight extend']) {
+        const box = (await pad(page, label).boundingBox())!;
+        expect(box.x).toBeGreaterThanOrEqual(0);
+        expect(box.y + box.height).toBeLessThanOrEqual(height);
+        expect(box.width).toBeGreaterThan(120);
+      }
+      await page.waitForTimeout(500);
+      await expectSceneDrawn(page, `${RESULTS_DIR}/scene-${width}x${height}.png`);
+      await page.screenshot({ path: `${RESULTS_DIR}/page-${width}x${height}.png` });
+      expect(problems).toEqual([]);
+      await page.close();
+    }
+    recordMeasurement('firstPressMs', firstPress);
+    console.log(`time to first press (goal < 3000 ms): ${JSON.stringify(firstPress)}`);
+  });
+
+  it('a dive pressed on the palette at chosen points ends in the water with a result card', async () => {
+    const { page, problems } = await openApp(browser.context, url, 1280, 800);
+    await waitForView(page);
+    await page.getByRole('button', { name: '5 m' }).click();
+    await waitForStatus(page, 'ready');
+    // the stand begins the dive (in slow motion, so the pause below comes well before the first
+    // chosen time); then the test hook pauses at each chosen time and the press applies there
+    await page.getByRole('button', { name: '0.1x' }).click();
+    await pressPad(page, 'stand forward', 0.9, 0.05);
+    await waitForStatus(page, 'running');
+    const presses = [
+      { t: 0.4, label: 'crouch arms-up', x: 0.95, y: 0.2 },
+      { t: 0.9, label: 'takeoff forward', x: 0.4, y: 0.95 },
+      { t: 1.3, label: 'straight extend', x: 0.2, y: 0.3 },
+    ];
+    for (const p of presses) {
+      const stats = await page.evaluate((t) => window.__ap!.stepTo(t), p.t);
+      expect(stats?.time).toBeCloseTo(p.t, 6);
+      await pressPad(page, p.label, p.x, p.y);
+      await page.waitForFunction((n) => window.__ap!.state().events.length === n, presses.indexOf(p) + 2);
+    }
+    // the rest in slow motion, resumed with PhET's play/pause key
+    await page.getByRole('button', { name: '0.5x' }).click();
+    await page.keyboard.press('Alt+KeyK');
+    await waitForStatus(page, 'running');
+    const card = page.getByRole('region', { name: 'result' });
+    await card.waitFor({ timeout: 60_000 });
+    const s = await sessionState(page);
+    expect(s.status).toBe('finished');
+    expect(s.events.map((e) => e.action)).toEqual([
+      'stand-forward',
+      'crouch-arms-up',
+      'takeoff-forward',
+      'straight-extend',
+    ]);
+    s.events.slice(1).forEach((e, i) => {
+      expect(e.t).toBeCloseTo(presses[i].t, 6);
+      expect(e.x).toBeCloseTo(presses[i].x, 2);
+      expect(e.y).toBeCloseTo(presses[i].y, 2);
+    });
+    expect(s.stats?.phase).toBe('water');
+    const code = await card.getByTestId('dive-code').textContent();
+    expect(code).toMatch(/^[1-5]\d{2,3}[A-D]$/);
+    expect(code).toBe(s.report?.code);
+    await expect.poll(() => card.textContent()).toMatch(/flight time\s*\d\.\d\d s/);
+    await page.waitForTimeout(300);
+    await page.screenshot({ path: `${RESULTS_DIR}/result-card.png` });
+    recordMeasurement('pressedDive', { code, name: s.report?.name, entryAngle: s.report?.entryAngle });
+    expect(problems).toEqual([]);
+    await page.close();
+  });
+
+  it('one pad operated by keyboard alone', async () => {
+    const { page, problems } = await openApp(browser.context, url, 1024, 768);
+    await waitForView(page);
+    const focused = () => page.evaluate(() => document.activeElement?.getAttribute('aria-label') ?? '');
+    // Tab to the "stand backward" pad
+    for (let i = 0; i < 40 && (await focused()) !== 'stand backward'; i++) await page.keyboard.press('Tab');
+    expect(await focused()).toBe('stand backward');
+    await page.keyboard.press('ArrowLeft');
+    await page.keyboard.press('ArrowLeft');
+    await page.keyboard.press('Shift+ArrowUp');
+    await page.keyboard.press('Enter');
+    await waitForStatus(page, 'running');
+    const s = await sessionState(page);
+    expect(s.events[0]).toEqual({ t: 0, action: 'stand-backward', x: 0.4, y: 0.75 });
+    expect(s.facing).toBe('backward');
+    // the crosshair marks the point pressed; the pad now can follow itself, "stand forward" cannot
+    await expect.poll(() => pad(page, 'stand backward').getByTestId('crosshair').count()).toBe(1);
+    await expect.poll(() => pad(page, 'stand forward').getAttribute('aria-disabled')).toBe('true');
+    // Tab onward to a pad that cannot follow: its reason is shown and is part of its description
+    for (let i = 0; i < 10 && (await focused()) !== 'pike'; i++) await page.keyboard.press('Tab');
+    expect(await focused()).toBe('pike');
+    const reason = page.locator('[data-action="pike"] [role="tooltip"]');
+    await expect.poll(() => reason.isVisible()).toBe(true);
+    expect(await reason.textContent()).toMatch(/"pike" \(aerial\) cannot follow "stand backward"/);
+    // PhET keys: pause, step, restart
+    await page.keyboard.press('Alt+KeyK');
+    await waitForStatus(page, 'paused');
+    const before = (await sessionState(page)).stats!.time;
+    await page.keyboard.press('Alt+KeyL');
+    await expect.poll(async () => (await sessionState(page)).stats!.time).toBeGreaterThan(before);
+    await page.keyboard.press('Alt+KeyR');
+    await waitForStatus(page, 'ready');
+    expect(problems).toEqual([]);
+    await page.close();
+  });
+
+  it("the worker's simulated clock keeps up with the wall clock at 1x", async () => {
+    const { page, problems } = await openApp(browser.context, url, 1024, 768);
+    await waitForView(page);
+    await page.getByRole('button', { name: 'Start', exact: true }).click();
+    await waitForStatus(page, 'running');
+    await page.waitForTimeout(1000);
+    // In the page: each clock report (10 Hz) carries the simulated time when the worker sent it; it
+    // is received some delay later (the page may be busy drawing). receipt - simulated = offset +
+    // delay, delay >= 0, so the least value over a stretch of reports is the offset plus the least
+    // delay (~0). The clock keeps up when that least value is the same at the start and at the end.
+    const m = await page.evaluate(
+      (seconds) =>
+        new Promise<{ wall: number; simulated: number; start: number; end: number; behind: boolean }>(
+          (resolve) => {
+            const samples: { wall: number; sim: number; behind: boolean }[] = [];
+            const off = window.__ap!.client.on('clock', (c) => {
+              samples.push({ wall: performance.now() / 1000, sim: c.stats.time, behind: c.behind });
+              const first = samples[0];
+              const last = samples[samples.length - 1];
+              if (last.wall - first.wall < seconds) return;
+              off();
+              const least = (from: number, to: number) =>
+                Math.min(...samples.filter((s) => s.wall >= from && s.wall <= to).map((s) => s.wall - s.sim));
+              resolve({
+                wall: last.wall - first.wall,
+                simulated: last.sim - first.sim,
+                start: least(first.wall, first.wall + 2),
+                end: least(last.wall - 2, last.wall),
+                behind: samples.some((s) => s.behind),
+              });
+            });
+          },
+        ),
+      8,
+    );
+    const drift = m.end - m.start;
+    recordMeasurement('clock', {
+      wallSeconds: m.wall,
+      simulatedSeconds: m.simulated,
+      driftMs: Math.round(drift * 10000) / 10,
+    });
+    console.log(
+      `clock at 1x over ${m.wall.toFixed(1)} s: simulated time fell behind the wall clock by ${(drift * 1000).toFixed(1)} ms`,
+    );
+    // within 50 ms, plus one 8 ms worker tick of timer jitter at each end
+    expect(Math.abs(drift)).toBeLessThan(0.05 + 0.016);
+    expect(m.behind).toBe(false);
+    expect(problems).toEqual([]);
+    await page.close();
+  });
+});
