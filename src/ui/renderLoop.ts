@@ -49,6 +49,15 @@ export class DiveRenderLoop {
         this.dirty = true;
       }),
     );
+    // forced colours and "more contrast" do not restyle a WebGL canvas: the scene switches its own
+    const contrast = matchMedia('(forced-colors: active), (prefers-contrast: more)');
+    const applyContrast = () => {
+      this.scene.setHighContrast(contrast.matches);
+      this.dirty = true;
+    };
+    applyContrast();
+    contrast.addEventListener('change', applyContrast);
+    this.offs.push(() => contrast.removeEventListener('change', applyContrast));
     const redraw = () => (this.dirty = true);
     canvas.addEventListener('pointermove', redraw);
     canvas.addEventListener('wheel', redraw, { passive: true });
@@ -59,9 +68,11 @@ export class DiveRenderLoop {
     this.frameRequest = requestAnimationFrame(this.tick);
   }
 
+  /** CSS pixels; a resized canvas is cleared, so it is drawn again at once (no blank frame). */
   resize(width: number, height: number): void {
     this.size = { width, height };
     this.scene.resize(width * this.pacer.scale, height * this.pacer.scale);
+    if (this.pose) this.scene.render();
     this.dirty = true;
   }
 
