@@ -5,7 +5,7 @@
 import type { MotionDocument } from '../motion/document';
 import { trajectoryHash } from '../motion/hash';
 import { STATE_STRIDE, type Recording } from '../sim/recording';
-import { simulateDive, type DiveRun } from '../sports/diving/simulateDive';
+import { simulateDive, type DiveInput, type DiveRun } from '../sports/diving/simulateDive';
 import { analyzeDive, type DiveAnalysis } from './diveAnalysis';
 
 export interface MotionReport {
@@ -69,9 +69,15 @@ export function reportFor(rec: Recording, platform: number, wallSeconds: number)
   };
 }
 
+/** What the diving simulation needs of a motion document: the platform height and the events. */
+export const diveInput = (doc: MotionDocument): DiveInput => ({
+  platform: doc.environment.platform,
+  events: doc.events,
+});
+
 export function simulateMotion(doc: MotionDocument): { run: DiveRun; report: MotionReport } {
   const start = performance.now();
-  const run = simulateDive(doc);
+  const run = simulateDive(diveInput(doc));
   const wallSeconds = (performance.now() - start) / 1000;
-  return { run, report: reportFor(run.simulation.recording, doc.platform, wallSeconds) };
+  return { run, report: reportFor(run.simulation.recording, doc.environment.platform, wallSeconds) };
 }

@@ -7,6 +7,7 @@
 import { readFileSync } from 'node:fs';
 import { parseMotionJson, type MotionDocument } from '../motion/document';
 import { simulateDive } from '../sports/diving/simulateDive';
+import { diveInput } from '../analysis/report';
 
 const RUNS = 5;
 /** simulated s per wall s, thesis 5.1 */
@@ -24,10 +25,11 @@ const CASES: Case[] = [
   {
     name: 'standing 10 s',
     doc: {
-      version: 1,
+      version: 2,
       sport: 'diving',
-      platform: 5,
+      environment: { platform: 5 },
       events: [{ t: 0, action: 'stand-forward', x: 0.4, y: 0 }],
+      meta: {},
     },
     until: 10,
   },
@@ -37,7 +39,7 @@ const CASES: Case[] = [
 
 function timeOnce(c: Case): { simulated: number; wall: number } {
   const start = performance.now();
-  const run = simulateDive(c.doc, c.until === undefined ? {} : { until: c.until });
+  const run = simulateDive(diveInput(c.doc), c.until === undefined ? {} : { until: c.until });
   return { simulated: run.simulation.time, wall: (performance.now() - start) / 1000 };
 }
 

@@ -53,7 +53,7 @@ if (!Number.isInteger(index) || index < 1 || index >= doc.events.length)
   );
 
 const start = performance.now();
-const r = optimizeEvent(doc.platform, doc.events, index, parameter, { samples, range });
+const r = optimizeEvent(doc.environment.platform, doc.events, index, parameter, { samples, range });
 process.stdout.write(
   JSON.stringify({
     event: index,

@@ -2,8 +2,9 @@
  * npm run simulate -- FILE.json: simulates a motion document headless and prints one JSON object
  * (dive number, rotation, entry, speed, trajectory hash). A bad file: a message on stderr, exit 2.
  */
-import { readFileSync } from 'node:fs';
-import { MotionError, parseMotionJson } from '../motion/document';
+import { readFileSync, statSync } from 'node:fs';
+import { MotionError } from '../motion/document';
+import { checkMotionFileSize, parseMotionFileText } from '../motion/file';
 import { simulateMotion } from '../analysis/report';
 
 function fail(message: string): never {
@@ -15,12 +16,15 @@ const file = process.argv[2];
 if (!file) fail('usage: npm run simulate -- FILE.json');
 let text: string;
 try {
+  // The size first: a huge file is refused without reading it.
+  checkMotionFileSize(statSync(file));
   text = readFileSync(file, 'utf8');
 } catch (e) {
+  if (e instanceof MotionError) fail(`${file}: ${e.message}`);
   fail(`cannot read ${file}: ${(e as Error).message}`);
 }
 try {
-  const doc = parseMotionJson(text);
+  const doc = parseMotionFileText(text);
   process.stdout.write(JSON.stringify(simulateMotion(doc).report) + '\n');
 } catch (e) {
   if (e instanceof MotionError) fail(`${file}: ${e.message}`);

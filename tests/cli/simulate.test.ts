@@ -1,9 +1,10 @@
 /** npm run simulate: one JSON object for a good file; a clear message and exit code 2 for a bad one. */
 import { describe, expect, it } from 'vitest';
 import { spawnSync } from 'node:child_process';
-import { mkdtempSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
+import { parseMotion, serializeMotion } from '../../src/motion/document';
 
 const run = (file: string) => spawnSync('npx', ['tsx', 'src/cli/simulate.ts', file], { encoding: 'utf8' });
 
@@ -32,6 +33,17 @@ describe('simulate CLI', () => {
     expect(out.trajectoryHash).toMatch(/^[0-9a-f]{64}$/);
   });
 
+  it('simulates the same motion written as version 2 to the same trajectory', () => {
+    const v1 = JSON.parse(readFileSync('public/motions/diving/101a.json', 'utf8'));
+    const dir = mkdtempSync(join(tmpdir(), 'ap-'));
+    const file = join(dir, '101a-v2.json');
+    writeFileSync(file, serializeMotion(parseMotion(v1)));
+    expect(JSON.parse(readFileSync(file, 'utf8')).version).toBe(2);
+    const [a, b] = [run('public/motions/diving/101a.json'), run(file)];
+    expect(b.status).toBe(0);
+    expect(JSON.parse(b.stdout).trajectoryHash).toBe(JSON.parse(a.stdout).trajectoryHash);
+  });
+
   it('refuses a bad file on stderr with exit code 2', () => {
     const dir = mkdtempSync(join(tmpdir(), 'ap-'));
     const cases: [string, RegExp][] = [
@@ -40,6 +52,15 @@ describe('simulate CLI', () => {
       [
         '{"version":1,"sport":"diving","platform":5,"events":[{"t":0,"action":"somersault","x":0,"y":0}]}',
         /somersault/,
+      ],
+      [
+        '{"version":2,"sport":"diving","environment":{"platform":7},"events":[],"meta":{}}',
+        /environment\.platform/,
+      ],
+      ['{"version":3}', /made by a newer version of Animation Palette/],
+      [
+        ' '.repeat(1_000_001),
+        /this file is too large for a motion \(1000001 bytes, more than the 1000000 allowed\)/,
       ],
     ];
     for (const [i, [text, message]] of cases.entries()) {

@@ -1,31 +1,38 @@
 /**
  * Property tests of the motion validator: for random JSON values, random values of any kind and
- * random mutations of valid documents it throws nothing but MotionError, and it accepts exactly
- * what a hand-written reference check of the version-1 rules accepts.
+ * random mutations of valid documents of every version it throws nothing but MotionError, and it
+ * accepts exactly what a hand-written reference check of each version's rules accepts.
  */
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { DIVING_ACTION_IDS } from '../../src/sports/diving/actionIds';
-import { MotionError, parseMotion, parseMotionJson, serializeMotion } from '../../src/motion/document';
-import { arbMotion, arbMutated, arbValue } from './arbitraries';
+import {
+  MotionError,
+  migrateV1ToV2,
+  motionJson,
+  parseMotion,
+  parseMotionJson,
+  serializeMotion,
+} from '../../src/motion/document';
+import { VALID, arbMotion, arbMotionV1, arbMutated, arbNearCreated, arbValue } from './arbitraries';
 
 const isRecord = (value: unknown): value is Record<string, unknown> =>
   typeof value === 'object' && value !== null && !Array.isArray(value);
 
 const hasExactly = (value: Record<string, unknown>, required: string[], optional: string[] = []): boolean =>
-  required.every((key) => key in value) &&
+  required.every((key) => Object.prototype.hasOwnProperty.call(value, key)) &&
   Object.keys(value).every((key) => [...required, ...optional].includes(key));
 
 const inRange = (value: unknown, min: number, max: number): boolean =>
   typeof value === 'number' && value >= min && value <= max;
 
-/** The version-1 rules written out by hand, independently of the valibot schema. */
-function isValidMotion(doc: unknown): boolean {
-  if (!isRecord(doc) || !hasExactly(doc, ['version', 'sport', 'platform', 'events'], ['title'])) return false;
-  if (doc.version !== 1 || doc.sport !== 'diving' || (doc.platform !== 5 && doc.platform !== 10))
-    return false;
-  if (doc.title !== undefined && (typeof doc.title !== 'string' || doc.title.length > 200)) return false;
-  const events = doc.events;
+const isText = (value: unknown, max: number): boolean =>
+  value === undefined || (typeof value === 'string' && value.length <= max);
+
+const isPlatform = (value: unknown): boolean => value === 5 || value === 10;
+
+/** The event rules, the same in both versions, written out by hand. */
+function isValidEvents(events: unknown): boolean {
   if (!Array.isArray(events) || events.length < 1 || events.length > 200) return false;
   for (let i = 0; i < events.length; i++) {
     const e: unknown = events[i];
@@ -37,6 +44,59 @@ function isValidMotion(doc: unknown): boolean {
     if (i > 0 && (e.t as number) < (events[i - 1] as { t: number }).t) return false;
   }
   return true;
+}
+
+/** A real calendar date-time with seconds and an offset, checked through Date rather than by pattern alone. */
+function isCreated(value: unknown): boolean {
+  if (value === undefined) return true;
+  if (typeof value !== 'string') return false;
+  const m = /^(\d{4}-\d{2}-\d{2})T(\d{2}:\d{2}:\d{2})(\.\d{1,9})?(Z|[+-]\d{2}:\d{2})$/.exec(value);
+  if (!m) return false;
+  const [, date, time, , offset] = m;
+  if (offset !== 'Z' && (Number(offset.slice(1, 3)) > 23 || Number(offset.slice(4)) > 59)) return false;
+  // Date.UTC rolls 31 February over into March: a real date round-trips.
+  const [y, mo, d] = date.split('-').map(Number);
+  const [h, mi, s] = time.split(':').map(Number);
+  if (mo < 1 || mo > 12 || h > 23 || mi > 59 || s > 59) return false;
+  const utc = new Date(0);
+  utc.setUTCFullYear(y, mo - 1, d);
+  return utc.getUTCFullYear() === y && utc.getUTCMonth() === mo - 1 && utc.getUTCDate() === d;
+}
+
+/** The version-1 rules written out by hand, independently of the valibot schema. */
+function isValidV1(doc: Record<string, unknown>): boolean {
+  return (
+    hasExactly(doc, ['version', 'sport', 'platform', 'events'], ['title']) &&
+    doc.sport === 'diving' &&
+    isPlatform(doc.platform) &&
+    isText(doc.title, 200) &&
+    isValidEvents(doc.events)
+  );
+}
+
+/** The version-2 rules written out by hand. */
+function isValidV2(doc: Record<string, unknown>): boolean {
+  if (!hasExactly(doc, ['version', 'sport', 'environment', 'events', 'meta'])) return false;
+  const { environment, meta } = doc;
+  if (doc.sport !== 'diving' || !isRecord(environment) || !isRecord(meta)) return false;
+  if (!hasExactly(environment, ['platform']) || !isPlatform(environment.platform)) return false;
+  if (!hasExactly(meta, [], ['title', 'author', 'created', 'simulator', 'trajectoryHash'])) return false;
+  const hash = meta.trajectoryHash;
+  return (
+    isText(meta.title, 200) &&
+    isText(meta.author, 100) &&
+    isText(meta.simulator, 100) &&
+    isCreated(meta.created) &&
+    (hash === undefined || (typeof hash === 'string' && /^[0-9a-f]{64}$/.test(hash))) &&
+    isValidEvents(doc.events)
+  );
+}
+
+function isValidMotion(doc: unknown): boolean {
+  if (!isRecord(doc)) return false;
+  if (doc.version === 1) return isValidV1(doc);
+  if (doc.version === 2) return isValidV2(doc);
+  return false;
 }
 
 /** Runs parse; returns true if it accepted, false if it threw a MotionError, and fails on any other throw. */
@@ -51,14 +111,33 @@ function accepts(parse: () => unknown): boolean {
   }
 }
 
+/** JSON-normalized copy (drops undefined properties, -0 becomes 0). */
+const plain = (value: unknown): unknown => JSON.parse(JSON.stringify(value));
+
 describe('motion validator properties', () => {
-  it('accepts every valid document, returning an equal one that serializes to the same text', () => {
+  it('accepts every valid latest document, returning an equal one that serializes to the same text', () => {
     fc.assert(
       fc.property(arbMotion, (doc) => {
         expect(parseMotion(doc)).toEqual(doc);
         const text = serializeMotion(doc);
         expect(serializeMotion(parseMotionJson(text))).toBe(text);
-        expect(JSON.parse(text)).toEqual(JSON.parse(JSON.stringify(doc)));
+        expect(plain(JSON.parse(text))).toEqual(plain(doc));
+        expect(parseMotionJson(motionJson(doc))).toEqual(plain(doc));
+      }),
+      { numRuns: 300 },
+    );
+  });
+
+  it('accepts every valid version-1 document as its migration, which is a valid latest document', () => {
+    fc.assert(
+      fc.property(arbMotionV1, (doc) => {
+        const latest = parseMotion(doc);
+        expect(latest).toEqual(migrateV1ToV2(doc));
+        expect(isValidV2(latest as never)).toBe(true);
+        expect(parseMotion(latest)).toEqual(latest);
+        expect(latest.environment.platform).toBe(doc.platform);
+        expect(latest.meta.title).toBe(doc.title);
+        expect(latest.events).toEqual(doc.events);
       }),
       { numRuns: 300 },
     );
@@ -87,7 +166,7 @@ describe('motion validator properties', () => {
       fc.property(arbMutated, (value) => {
         expect(accepts(() => parseMotion(value))).toBe(isValidMotion(value));
       }),
-      { numRuns: 3000 },
+      { numRuns: 5000 },
     );
   });
 
@@ -117,21 +196,37 @@ describe('motion validator properties', () => {
     );
   });
 
-  it('reports a bad coordinate at its own path', () => {
+  it('accepts meta.created exactly when it is a real date and time with seconds and an offset', () => {
+    fc.assert(
+      fc.property(arbNearCreated, (created) => {
+        const doc = { ...VALID, meta: { created } };
+        expect(accepts(() => parseMotion(doc))).toBe(isCreated(created));
+      }),
+      { numRuns: 3000 },
+    );
+  });
+
+  it('reports a bad coordinate at its own path, in either version', () => {
     const bad = fc.oneof(
       fc.double().filter((x) => !(x >= 0 && x <= 1)),
       fc.constantFrom(null, '0.5', true, [], {}),
     );
     fc.assert(
-      fc.property(arbMotion, fc.nat(), fc.constantFrom('x', 'y'), bad, (doc, n, key, value) => {
-        const i = n % doc.events.length;
-        const events = doc.events.map((e, j) => (j === i ? { ...e, [key]: value } : e));
-        expect(() => parseMotion({ ...doc, events })).toThrow(
-          new MotionError(
-            `events[${i}].${key} must be a number between 0 and 1 (got ${describeForTest(value)})`,
-          ),
-        );
-      }),
+      fc.property(
+        fc.oneof(arbMotion, arbMotionV1),
+        fc.nat(),
+        fc.constantFrom('x', 'y'),
+        bad,
+        (doc, n, key, value) => {
+          const i = n % doc.events.length;
+          const events = doc.events.map((e, j) => (j === i ? { ...e, [key]: value } : e));
+          expect(() => parseMotion({ ...doc, events })).toThrow(
+            new MotionError(
+              `events[${i}].${key} must be a number between 0 and 1 (got ${describeForTest(value)})`,
+            ),
+          );
+        },
+      ),
     );
   });
 });

@@ -1,36 +1,26 @@
-/** Unit tests of the motion document validator, JSON reader and canonical writer. */
+/** Unit tests of the motion document validator (latest version, and the events of every version), JSON reader and canonical writer. */
 import { describe, expect, it, vi } from 'vitest';
 import { DIVING_ACTION_IDS } from '../../src/sports/diving/actionIds';
 import {
+  MAX_AUTHOR_LENGTH,
   MAX_MOTION_EVENTS,
   MAX_MOTION_JSON_LENGTH,
   MAX_MOTION_SECONDS,
+  MAX_SIMULATOR_LENGTH,
   MAX_TITLE_LENGTH,
-  MotionError,
+  MOTION_VERSION,
+  canonicalMotion,
+  motionJson,
   parseMotion,
   parseMotionJson,
   serializeMotion,
 } from '../../src/motion/document';
-import { VALID, copyOfValid } from './arbitraries';
-
-/** The MotionError message parseMotion throws for input (fails the test if it accepts it). */
-function rejection(input: unknown, parse: (input: never) => unknown = parseMotion): string {
-  try {
-    parse(input as never);
-  } catch (error) {
-    expect(error).toBeInstanceOf(MotionError);
-    return (error as MotionError).message;
-  }
-  throw new Error('expected a MotionError, but the input was accepted');
-}
-
-function withEvent(index: number, change: Record<string, unknown>): unknown {
-  const doc = copyOfValid();
-  doc.events[index] = { ...doc.events[index], ...change };
-  return doc;
-}
+import { FULL_META, VALID, VALID_V1, copyOfValid, copyOfValidV1 } from './arbitraries';
+import { rejection } from './rejection';
 
 const stand = { t: 0, action: 'stand-backward', x: 0, y: 1 };
+const KEYS = 'version, sport, environment, events, meta';
+const META_KEYS = 'title, author, created, simulator, trajectoryHash';
 
 describe('parseMotion accepts', () => {
   it('a valid document and returns an equal copy', () => {
@@ -39,17 +29,35 @@ describe('parseMotion accepts', () => {
     expect(doc).toEqual(VALID);
     expect(doc).not.toBe(input);
     expect(doc.events).not.toBe(input.events);
+    expect(doc.environment).not.toBe(input.environment);
+    expect(doc.meta).not.toBe(input.meta);
+    expect(MOTION_VERSION).toBe(2);
   });
 
-  it('a title, the 5 m platform and the backward stand', () => {
-    const input = { ...copyOfValid(), platform: 5, title: 'Inward tuck', events: [stand] };
+  it('every meta field, the 5 m platform and the backward stand', () => {
+    const input = { ...copyOfValid(), environment: { platform: 5 }, meta: FULL_META, events: [stand] };
     expect(parseMotion(input)).toEqual(input);
   });
 
-  it('values on every bound: t = 0 and t = cap, x and y at 0 and 1, equal times, longest title', () => {
+  it.each([
+    '2025-03-01T12:30:00Z',
+    '2025-03-01T12:30:00.5+01:00',
+    '2024-02-29T23:59:59.123456789-05:30',
+    '0000-01-01T00:00:00Z',
+    '9999-12-31T23:59:59+23:59',
+    new Date(0).toISOString(),
+  ])('created %s', (created) => {
+    expect(parseMotion({ ...VALID, meta: { created } }).meta.created).toBe(created);
+  });
+
+  it('values on every bound: t = 0 and t = cap, x and y at 0 and 1, equal times, longest texts', () => {
     const input = {
       ...copyOfValid(),
-      title: 'é'.repeat(MAX_TITLE_LENGTH),
+      meta: {
+        title: 'é'.repeat(MAX_TITLE_LENGTH),
+        author: 'a'.repeat(MAX_AUTHOR_LENGTH),
+        simulator: 's'.repeat(MAX_SIMULATOR_LENGTH),
+      },
       events: [
         stand,
         { t: 0, action: 'pike', x: 1, y: 0 },
@@ -75,53 +83,94 @@ describe('parseMotion accepts', () => {
 
 describe('parseMotion rejects, naming the problem and where', () => {
   it.each([
-    ['a number', 5, 'motion must be an object with version, sport, platform, events, title (got 5)'],
-    [
-      'a string',
-      'motion',
-      'motion must be an object with version, sport, platform, events, title (got "motion")',
-    ],
-    ['null', null, 'motion must be an object with version, sport, platform, events, title (got null)'],
-    [
-      'undefined',
-      undefined,
-      'motion must be an object with version, sport, platform, events, title (got undefined)',
-    ],
-    [
-      'an array',
-      [VALID],
-      'motion must be an object with version, sport, platform, events, title (got an array)',
-    ],
+    ['a number', 5, `motion must be an object with ${KEYS} (got 5)`],
+    ['a string', 'motion', `motion must be an object with ${KEYS} (got "motion")`],
+    ['null', null, `motion must be an object with ${KEYS} (got null)`],
+    ['undefined', undefined, `motion must be an object with ${KEYS} (got undefined)`],
+    ['an array', [VALID], `motion must be an object with ${KEYS} (got an array)`],
   ])('a non-object: %s', (_, input, message) => {
     expect(rejection(input)).toBe(message);
   });
 
   it.each([
-    ['version', 7, 'version 7 is not supported (this app reads version 1)'],
-    ['version', '1', 'version "1" is not supported (this app reads version 1)'],
     ['sport', 'skiing', 'sport "skiing" is not supported (this app reads "diving")'],
-    ['platform', 7.5, 'platform must be 5 or 10 (got 7.5)'],
-    ['platform', '10', 'platform must be 5 or 10 (got "10")'],
-    ['events', {}, 'events must be an array (got an object)'],
-    ['title', 42, 'title must be a string (got 42)'],
+    ['environment', 10, 'environment must be an object with platform (got 10)'],
+    ['environment', { platform: 7.5 }, 'environment.platform must be 5 or 10 (got 7.5)'],
+    ['environment', { platform: '10' }, 'environment.platform must be 5 or 10 (got "10")'],
+    ['environment', {}, 'environment.platform is missing'],
     [
-      'title',
-      'x'.repeat(MAX_TITLE_LENGTH + 1),
-      `title must be at most ${MAX_TITLE_LENGTH} characters long (got 201)`,
+      'environment',
+      { platform: 5, wind: 3 },
+      'environment.wind is not allowed (an environment has platform)',
     ],
-    ['speed', 3, 'speed is not allowed (a motion has version, sport, platform, events, title)'],
-    ['odd key', 3, '["odd key"] is not allowed (a motion has version, sport, platform, events, title)'],
+    ['events', {}, 'events must be an array (got an object)'],
+    ['meta', null, `meta must be an object with any of ${META_KEYS} (got null)`],
+    ['meta', [], `meta must be an object with any of ${META_KEYS} (got an array)`],
+    ['platform', 10, `platform is not allowed (a motion has ${KEYS})`],
+    ['title', 'Dive', `title is not allowed (a motion has ${KEYS})`],
+    ['odd key', 3, `["odd key"] is not allowed (a motion has ${KEYS})`],
   ])('a wrong top-level value: %s = %j', (key, value, message) => {
     expect(rejection({ ...copyOfValid(), [key]: value })).toBe(message);
   });
 
-  it('a version this app does not read, before looking at anything else', () => {
-    expect(rejection({ version: 2, sport: 'snowboard', events: 'new format' })).toBe(
-      'version 2 is not supported (this app reads version 1)',
+  it.each([
+    ['title', 42, 'meta.title must be a string (got 42)'],
+    [
+      'title',
+      'x'.repeat(MAX_TITLE_LENGTH + 1),
+      `meta.title must be at most ${MAX_TITLE_LENGTH} characters long (got 201)`,
+    ],
+    [
+      'author',
+      'x'.repeat(MAX_AUTHOR_LENGTH + 1),
+      `meta.author must be at most ${MAX_AUTHOR_LENGTH} characters long (got 101)`,
+    ],
+    [
+      'simulator',
+      'x'.repeat(MAX_SIMULATOR_LENGTH + 1),
+      `meta.simulator must be at most ${MAX_SIMULATOR_LENGTH} characters long (got 101)`,
+    ],
+    ['author', null, 'meta.author must be a string (got null)'],
+    ['created', 1740832200000, 'meta.created must be a string (got 1740832200000)'],
+    ['trajectoryHash', 7, 'meta.trajectoryHash must be a string (got 7)'],
+    [
+      'trajectoryHash',
+      FULL_META.trajectoryHash!.toUpperCase(),
+      `meta.trajectoryHash must be 64 lowercase hex digits, a SHA-256 (got "${FULL_META.trajectoryHash!.toUpperCase().slice(0, 40)}"... (64 characters))`,
+    ],
+    ['trajectoryHash', 'abc', 'meta.trajectoryHash must be 64 lowercase hex digits, a SHA-256 (got "abc")'],
+    ['speed', 3, `meta.speed is not allowed (meta has ${META_KEYS})`],
+  ])('a wrong meta value: %s = %j', (key, value, message) => {
+    expect(rejection({ ...copyOfValid(), meta: { [key]: value } })).toBe(message);
+  });
+
+  it.each([
+    'yesterday',
+    '2025-03-01',
+    '2025-03-01T12:30Z',
+    '2025-03-01 12:30:00Z',
+    '2025-03-01T12:30:00',
+    '2025-03-01T12:30:00z',
+    '2025-03-01T12:30:00+0100',
+    '2025-02-29T12:30:00Z',
+    '1900-02-29T12:30:00Z',
+    '2025-04-31T12:30:00Z',
+    '2025-13-01T12:30:00Z',
+    '2025-00-01T12:30:00Z',
+    '2025-03-00T12:30:00Z',
+    '2025-03-01T24:00:00Z',
+    '2025-03-01T12:60:00Z',
+    '2025-03-01T12:30:60Z',
+    '2025-03-01T12:30:00+24:00',
+    '2025-03-01T12:30:00.Z',
+    '+012025-03-01T12:30:00Z',
+  ])('created %j', (created) => {
+    expect(rejection({ ...copyOfValid(), meta: { created } })).toBe(
+      `meta.created must be an ISO 8601 date and time such as "2025-03-01T12:30:00Z" (got ${JSON.stringify(created)})`,
     );
   });
 
-  it.each(['version', 'sport', 'platform', 'events'])('a missing %s', (key) => {
+  it.each(['sport', 'environment', 'events', 'meta'])('a missing %s', (key) => {
     const doc = copyOfValid();
     delete doc[key];
     expect(rejection(doc)).toBe(`${key} is missing`);
@@ -129,10 +178,70 @@ describe('parseMotion rejects, naming the problem and where', () => {
 
   it('an own "__proto__" key (as JSON.parse makes)', () => {
     const text = JSON.stringify(VALID).replace('{', '{"__proto__":{"platform":5},');
-    expect(rejection(text, parseMotionJson)).toBe(
-      '__proto__ is not allowed (a motion has version, sport, platform, events, title)',
+    expect(rejection(text, parseMotionJson)).toBe(`__proto__ is not allowed (a motion has ${KEYS})`);
+  });
+
+  it('an input whose properties throw when read', () => {
+    const hostile = new Proxy(copyOfValid(), {
+      get() {
+        throw new TypeError('no reading');
+      },
+    });
+    expect(rejection(hostile)).toBe('motion could not be read (no reading)');
+  });
+});
+
+describe('versions', () => {
+  it('a version newer than this app, before looking at anything else', () => {
+    for (const version of [3, 4, 1000]) {
+      expect(rejection({ version, sport: 'snowboard', events: 'new format' })).toBe(
+        `version ${version}: this motion was made by a newer version of Animation Palette (this app reads versions 1 and 2)`,
+      );
+    }
+  });
+
+  it.each([
+    [0, 'version 0 is not supported (this app reads versions 1 and 2)'],
+    [-1, 'version -1 is not supported (this app reads versions 1 and 2)'],
+    [1.5, 'version 1.5 is not supported (this app reads versions 1 and 2)'],
+    ['2', 'version "2" is not supported (this app reads versions 1 and 2)'],
+    [null, 'version null is not supported (this app reads versions 1 and 2)'],
+    [1e300, 'version 1e+300 is not supported (this app reads versions 1 and 2)'],
+    [Infinity, 'version Infinity is not supported (this app reads versions 1 and 2)'],
+  ])('an unknown version %j', (version, message) => {
+    expect(rejection({ ...copyOfValid(), version })).toBe(message);
+  });
+
+  it('a missing version', () => {
+    const doc = copyOfValid();
+    delete doc.version;
+    expect(rejection(doc)).toBe('version is missing');
+    expect(rejection(Object.assign(Object.create({ version: 2 }), { ...doc }))).toBe('version is missing');
+  });
+
+  it("each version is checked against its own version's schema", () => {
+    // version 2's document under version 1, and version 1's under version 2
+    expect(rejection({ ...copyOfValid(), version: 1 })).toBe('platform is missing');
+    expect(rejection({ ...copyOfValid(), version: 1, platform: 5 })).toBe(
+      'environment is not allowed (a motion has version, sport, platform, events, title)',
+    );
+    expect(rejection({ ...copyOfValidV1(), version: 2 })).toBe('environment is missing');
+    expect(rejection({ ...copyOfValid(), platform: 5 })).toBe(
+      `platform is not allowed (a motion has ${KEYS})`,
     );
   });
+});
+
+// The events are the same in both versions: each rule is checked under each.
+describe.each([
+  ['version 2', copyOfValid],
+  ['version 1', copyOfValidV1],
+])('events (%s)', (_, copy) => {
+  function withEvent(index: number, change: Record<string, unknown>): unknown {
+    const doc = copy();
+    doc.events[index] = { ...doc.events[index], ...change };
+    return doc;
+  }
 
   it.each([
     ['x', 1.5, 'events[3].x must be a number between 0 and 1 (got 1.5)'],
@@ -141,6 +250,7 @@ describe('parseMotion rejects, naming the problem and where', () => {
     ['y', Infinity, 'events[3].y must be a number between 0 and 1 (got Infinity)'],
     ['y', '0.5', 'events[3].y must be a number between 0 and 1 (got "0.5")'],
     ['t', NaN, 'events[3].t must be a number of seconds between 0 and 60 (got NaN)'],
+    ['t', Infinity, 'events[3].t must be a number of seconds between 0 and 60 (got Infinity)'],
     ['t', -Infinity, 'events[3].t must be a number of seconds between 0 and 60 (got -Infinity)'],
     ['t', -1, 'events[3].t must be a number of seconds between 0 and 60 (got -1)'],
     ['t', 60.001, 'events[3].t must be a number of seconds between 0 and 60 (got 60.001)'],
@@ -169,7 +279,7 @@ describe('parseMotion rejects, naming the problem and where', () => {
   });
 
   it.each(['t', 'action', 'x', 'y'])('an event without %s', (key) => {
-    const doc = copyOfValid();
+    const doc = copy();
     delete doc.events[2][key];
     expect(rejection(doc)).toBe(`events[2].${key} is missing`);
   });
@@ -179,16 +289,16 @@ describe('parseMotion rejects, naming the problem and where', () => {
     [[0, 'tuck', 0.5, 0.5], 'an array'],
     ['tuck', '"tuck"'],
   ])('an event that is not an object: %j', (event, got) => {
-    const doc = copyOfValid();
+    const doc = copy();
     doc.events[1] = event as never;
     expect(rejection(doc)).toBe(`events[1] must be an object with t, action, x, y (got ${got})`);
   });
 
   it(`more than ${MAX_MOTION_EVENTS} events, before looking at them`, () => {
     const events = Array.from({ length: MAX_MOTION_EVENTS + 1 }, (_, i) => ({ ...stand, t: i / 100 }));
-    expect(rejection({ ...copyOfValid(), events })).toBe('events has 201 entries, more than the 200 allowed');
+    expect(rejection({ ...copy(), events })).toBe('events has 201 entries, more than the 200 allowed');
     // 100000 events that are not even objects: the count is the problem reported.
-    expect(rejection({ ...copyOfValid(), events: new Array(100_000).fill('x') })).toBe(
+    expect(rejection({ ...copy(), events: new Array(100_000).fill('x') })).toBe(
       'events has 100000 entries, more than the 200 allowed',
     );
   });
@@ -200,7 +310,7 @@ describe('parseMotion rejects, naming the problem and where', () => {
   });
 
   it('a motion that does not start standing at t = 0', () => {
-    const doc = copyOfValid();
+    const doc = copy();
     expect(rejection({ ...doc, events: [] })).toBe(
       `events must start with "stand-forward" or "stand-backward" at t = 0, the diver's start (got no events)`,
     );
@@ -216,30 +326,48 @@ describe('parseMotion rejects, naming the problem and where', () => {
       /^events\[0\]\.action must be "stand-forward"/,
     );
   });
-
-  it('an input whose properties throw when read', () => {
-    const hostile = new Proxy(copyOfValid(), {
-      get() {
-        throw new TypeError('no reading');
-      },
-    });
-    expect(rejection(hostile)).toBe('motion could not be read (no reading)');
-  });
 });
 
 describe('parseMotionJson', () => {
-  it('reads JSON text', () => {
+  it('reads JSON text of either version as the latest document', () => {
     expect(parseMotionJson(JSON.stringify(VALID))).toEqual(VALID);
+    expect(parseMotionJson(JSON.stringify(VALID_V1))).toEqual(VALID);
   });
 
-  it.each(['', '{', '{"version": 1,}', 'NaN', "{'version': 1}"])('rejects non-JSON %j', (text) => {
+  it.each(['', '{', '{"version": 1,}', "{'version': 1}", 'NaNa'])('rejects non-JSON %j', (text) => {
     expect(rejection(text, parseMotionJson)).toMatch(/^not JSON: ./);
+  });
+
+  it.each([
+    ['NaN', 'not JSON: NaN is not a JSON number (numbers must be finite)'],
+    ['Infinity', 'not JSON: Infinity is not a JSON number (numbers must be finite)'],
+    ['-Infinity', 'not JSON: -Infinity is not a JSON number (numbers must be finite)'],
+  ])('names a bare %s, which JSON does not have', (value, message) => {
+    const text = JSON.stringify(VALID).replace('"t":0.7', `"t":${value}`);
+    expect(text).toContain(value);
+    expect(rejection(text, parseMotionJson)).toBe(message);
+  });
+
+  it('reports the JSON error itself if a bare NaN is not the only problem', () => {
+    const text = JSON.stringify(VALID).replace('"t":0.7', '"t":NaN').replace('}', '},');
+    expect(rejection(text, parseMotionJson)).toMatch(/^not JSON: (?!NaN is)/);
+    // "NaN" inside a string is just text
+    expect(parseMotionJson(JSON.stringify({ ...VALID, meta: { title: 'NaN Infinity' } })).meta.title).toBe(
+      'NaN Infinity',
+    );
+  });
+
+  it('a number too large for a double is Infinity, and refused as a time', () => {
+    const text = JSON.stringify(VALID).replace('"t":0.7', '"t":1e999');
+    expect(rejection(text, parseMotionJson)).toBe(
+      'events[2].t must be a number of seconds between 0 and 60 (got Infinity)',
+    );
   });
 
   it('rejects JSON that is not a motion with the document message', () => {
     expect(rejection('[1, 2]', parseMotionJson)).toMatch(/^motion must be an object/);
-    expect(rejection(JSON.stringify({ ...VALID, version: 7 }), parseMotionJson)).toBe(
-      'version 7 is not supported (this app reads version 1)',
+    expect(rejection(JSON.stringify({ ...VALID, version: 7 }), parseMotionJson)).toMatch(
+      /^version 7: this motion was made by a newer version of Animation Palette/,
     );
   });
 
@@ -269,24 +397,30 @@ describe('parseMotionJson', () => {
 });
 
 describe('serializeMotion', () => {
+  const scrambled = {
+    meta: { trajectoryHash: FULL_META.trajectoryHash, title: 'Tuck "one"', author: undefined },
+    events: [
+      { y: 0.5, x: 0.25, action: 'stand-forward', t: 0 },
+      { action: 'tuck', y: 1, t: 0.1, x: 0 },
+    ],
+    environment: { platform: 5 },
+    sport: 'diving',
+    version: 2,
+  } as const;
+
   it('writes canonical text: fixed key order, one event per line', () => {
-    const scrambled = {
-      events: [
-        { y: 0.5, x: 0.25, action: 'stand-forward', t: 0 },
-        { action: 'tuck', y: 1, t: 0.1, x: 0 },
-      ],
-      title: 'Tuck "one"',
-      platform: 5,
-      sport: 'diving',
-      version: 1,
-    } as const;
     expect(serializeMotion(scrambled)).toBe(
       [
         '{',
-        '  "version": 1,',
+        '  "version": 2,',
         '  "sport": "diving",',
-        '  "platform": 5,',
-        '  "title": "Tuck \\"one\\"",',
+        '  "environment": {',
+        '    "platform": 5',
+        '  },',
+        '  "meta": {',
+        '    "title": "Tuck \\"one\\"",',
+        `    "trajectoryHash": "${FULL_META.trajectoryHash}"`,
+        '  },',
         '  "events": [',
         '    {"t":0,"action":"stand-forward","x":0.25,"y":0.5},',
         '    {"t":0.1,"action":"tuck","x":0,"y":1}',
@@ -297,14 +431,31 @@ describe('serializeMotion', () => {
     );
   });
 
-  it('leaves out an absent or undefined title', () => {
+  it('writes the same canonical compact JSON for links and storage', () => {
+    expect(motionJson(scrambled)).toBe(
+      `{"version":2,"sport":"diving","environment":{"platform":5},"meta":{"title":"Tuck \\"one\\"","trajectoryHash":"${FULL_META.trajectoryHash}"},"events":[{"t":0,"action":"stand-forward","x":0.25,"y":0.5},{"t":0.1,"action":"tuck","x":0,"y":1}]}`,
+    );
+    expect(JSON.parse(motionJson(scrambled))).toEqual(canonicalMotion(scrambled));
+    expect(Object.keys(canonicalMotion(scrambled).meta)).toEqual(['title', 'trajectoryHash']);
+  });
+
+  it('writes empty meta as {} and reads its own text back', () => {
     const text = serializeMotion(VALID);
-    expect(text).not.toContain('title');
-    expect(serializeMotion({ ...VALID, title: undefined })).toBe(text);
-    expect(JSON.parse(text)).toEqual(VALID);
+    expect(text).toContain('  "meta": {},\n');
+    expect(parseMotionJson(text)).toEqual(VALID);
+    expect(serializeMotion({ ...VALID, meta: { title: undefined } })).toBe(text);
+  });
+
+  it('writes a version-1 document as the latest version', () => {
+    expect(serializeMotion(VALID_V1 as never)).toBe(serializeMotion(VALID));
   });
 
   it('refuses to write an invalid document', () => {
-    expect(rejection({ ...VALID, platform: 3 }, serializeMotion)).toBe('platform must be 5 or 10 (got 3)');
+    expect(rejection({ ...VALID, environment: { platform: 3 } }, serializeMotion)).toBe(
+      'environment.platform must be 5 or 10 (got 3)',
+    );
+    expect(rejection({ ...VALID, environment: { platform: 3 } }, motionJson)).toBe(
+      'environment.platform must be 5 or 10 (got 3)',
+    );
   });
 });

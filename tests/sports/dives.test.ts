@@ -18,7 +18,7 @@ describe('the proof dives', () => {
   for (const dive of DIVES) {
     it(`${dive.file}.json is recognized as ${dive.code}, entering within 15 degrees of vertical`, () => {
       const doc = parseMotionJson(readFileSync(`public/motions/diving/${dive.file}.json`, 'utf8'));
-      if (dive.platform) expect(doc.platform).toBe(dive.platform);
+      if (dive.platform) expect(doc.environment.platform).toBe(dive.platform);
       const { report } = simulateMotion(doc);
       expect(report.valid).toBe(true);
       expect(report.code).toBe(dive.code);

@@ -4,6 +4,7 @@ import { readFileSync } from 'node:fs';
 import { Vec3 } from 'cannon-es';
 import { parseMotionJson } from '../../src/motion/document';
 import { simulateDive } from '../../src/sports/diving/simulateDive';
+import { diveInput } from '../../src/analysis/report';
 import { makePlatform, PLATFORM_LENGTH, PLATFORM_WIDTH } from '../../src/sports/diving/environment';
 import { UNDERWATER_MARGIN } from '../../src/sports/diving/simulation';
 import { centerOfMass } from '../../src/sim/character/measure';
@@ -23,7 +24,7 @@ describe('the diving environment', () => {
 
   it('a dive is detected entering the water, slows under it and ends by itself', () => {
     const doc = parseMotionJson(readFileSync('public/motions/diving/105b.json', 'utf8'));
-    const run = simulateDive(doc);
+    const run = simulateDive(diveInput(doc));
     const sim = run.simulation;
     const { firstWaterContact, upperBodyUnderWater } = sim.pool.moments;
     expect(firstWaterContact).not.toBeNull();

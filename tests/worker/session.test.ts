@@ -13,7 +13,7 @@ describe('an online session', () => {
   const doc = parseMotionJson(readFileSync('public/motions/diving/105b.json', 'utf8'));
 
   it('pressing the actions at their times gives the dive, and the recorded events replay bit for bit', () => {
-    const session = new OnlineSession(doc.platform, doc.events[0]);
+    const session = new OnlineSession(doc.environment.platform, doc.events[0]);
     let frames = 0;
     for (const e of doc.events.slice(1)) {
       while (session.time < e.t - 1e-9) session.step();
@@ -31,7 +31,13 @@ describe('an online session', () => {
     // live counting agrees with the analysis: 2½ somersaults forward
     expect(session.stats().somersaultDegrees).toBeGreaterThan(800);
     const offline = simulateMotion(
-      parseMotion({ version: 1, sport: 'diving', platform: doc.platform, events: session.events }),
+      parseMotion({
+        version: 2,
+        sport: 'diving',
+        environment: doc.environment,
+        events: session.events,
+        meta: {},
+      }),
     );
     expect(offline.report.trajectoryHash).toBe(report.trajectoryHash);
   });

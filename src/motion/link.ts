@@ -1,0 +1,97 @@
+/**
+ * Share links: a motion in the URL hash as `m1.` + base64url(deflate-raw(canonical JSON)), '='
+ * stripped (the caller puts it after '#'). Decoding treats the text as untrusted: the length is
+ * capped before anything is decoded, the inflated size is capped while inflating, and the JSON is
+ * validated against its own document version and migrated. Every failure is a MotionError.
+ */
+import { deflateSync } from 'fflate';
+import { decodeBase64url, encodeBase64url } from './base64url';
+import { motionJson, parseMotionJson, type MotionDocument } from './document';
+import { MotionError, describeValue } from './error';
+import { inflateBounded } from './inflate';
+
+/** The link codec and its version: what every motion link starts with (after '#'). */
+export const MOTION_LINK_PREFIX = 'm1.';
+/**
+ * Longest link text decodeMotionLink looks at, in characters after '#' (prefix included): 40,000,
+ * checked before anything is decoded. It is set so that EVERY valid document has a link: the
+ * largest valid document is under 27,100 bytes of JSON (MAX_MOTION_EVENTS events whose three
+ * numbers have the longest JSON form, 24 characters, and every text field at its cap in \uXXXX
+ * escapes), deflate never makes data more than 5 bytes per 64 KiB larger (stored blocks), and
+ * base64url makes it 4/3 as long: under 36,200 characters. Realistic links are far shorter: a
+ * 10-event dive with full metadata is about 800 characters, 200 events about 7,000. (Chat apps cut
+ * links at about 2,000 characters: a user interface may want to say so above that.)
+ */
+export const MAX_MOTION_LINK_LENGTH = 40_000;
+/**
+ * Most bytes a link's motion may inflate to: 64 KiB, well above the largest valid document (under
+ * 27,100 bytes of JSON). A link that inflates further (deflate expands up to ~1032:1, so 40,000
+ * characters could hold 30 MB) is refused as soon as the limit is passed, without inflating the rest.
+ */
+export const MAX_MOTION_LINK_INFLATED_BYTES = 64 * 1024;
+
+const DAMAGED = 'this link is truncated or damaged';
+const TOO_LARGE = "this link's motion is too large";
+
+/** The share-link text of a motion (without '#'); validates it first (throws MotionError if it is not valid). */
+export function encodeMotionLink(doc: MotionDocument): string {
+  const json = new TextEncoder().encode(motionJson(doc));
+  const link = MOTION_LINK_PREFIX + encodeBase64url(deflateSync(json, { level: 9 }));
+  // Cannot happen for a valid document (see MAX_MOTION_LINK_LENGTH); never write a link that would be refused.
+  if (link.length > MAX_MOTION_LINK_LENGTH) {
+    throw new MotionError(
+      `this motion is too large for a link (${link.length} characters, more than the ${MAX_MOTION_LINK_LENGTH} allowed)`,
+    );
+  }
+  return link;
+}
+
+/** The motion in a link's fragment (with or without its leading '#'), as the latest document; throws only MotionError. */
+export function decodeMotionLink(fragment: string): MotionDocument {
+  if (typeof fragment !== 'string')
+    throw new MotionError(`this link is not text (got ${describeValue(fragment)})`);
+  const text = fragment.startsWith('#') ? fragment.slice(1) : fragment;
+  if (text.length > MAX_MOTION_LINK_LENGTH) {
+    throw new MotionError(
+      `${TOO_LARGE} (${text.length} characters, more than the ${MAX_MOTION_LINK_LENGTH} a link may have)`,
+    );
+  }
+  if (!text.startsWith(MOTION_LINK_PREFIX)) {
+    const codec = /^m(\d{1,6})\./.exec(text);
+    if (codec && Number(codec[1]) > 1) {
+      throw new MotionError(
+        `this link was made by a newer version of Animation Palette (its format is "m${codec[1]}."; this app reads "${MOTION_LINK_PREFIX}")`,
+      );
+    }
+    throw new MotionError(`this is not a motion link (it should start with "${MOTION_LINK_PREFIX}")`);
+  }
+  const payload = text.slice(MOTION_LINK_PREFIX.length);
+  if (payload.length === 0)
+    throw new MotionError(`${DAMAGED} (there is nothing after "${MOTION_LINK_PREFIX}")`);
+  const bytes = decodeBase64url(payload);
+  if (!(bytes instanceof Uint8Array)) throw new MotionError(`${DAMAGED} (${bytes.problem})`);
+  const inflated = inflateBounded(bytes, MAX_MOTION_LINK_INFLATED_BYTES);
+  if (!inflated.ok) {
+    throw new MotionError(
+      inflated.reason === 'too-large'
+        ? `${TOO_LARGE} (it unpacks to more than the ${MAX_MOTION_LINK_INFLATED_BYTES} bytes allowed)`
+        : inflated.detail === 'unexpected EOF'
+          ? `${DAMAGED} (it ends too soon)`
+          : `${DAMAGED} (its compressed data is invalid: ${inflated.detail})`,
+    );
+  }
+  let json: string;
+  try {
+    json = new TextDecoder('utf-8', { fatal: true }).decode(inflated.bytes);
+  } catch {
+    throw new MotionError(`${DAMAGED} (its motion is not UTF-8 text)`);
+  }
+  try {
+    return parseMotionJson(json);
+  } catch (error) {
+    if (!(error instanceof MotionError)) throw error;
+    if (error.message.startsWith('not JSON'))
+      throw new MotionError(`${DAMAGED} (its motion is ${error.message})`);
+    throw new MotionError(`in this link's motion, ${error.message}`);
+  }
+}
