@@ -11,6 +11,9 @@ export function App() {
           Animation Palette <span>platform diving</span>
         </h1>
         <TimeControls />
+        <p className="topbar-help">
+          Press a pad where you want it (x to the right, y up) · Alt+K play/pause · Alt+L step · Alt+R restart
+        </p>
       </header>
       <SceneView />
       <Palette />

@@ -27,6 +27,8 @@ const at = (p: PadPoint) => {
 
 export function Pad({ action, reason, lastPressed, onPress, onPreview }: PadProps) {
   const [point, setPoint] = useState<PadPoint>(lastPressed ?? PAD_CENTRE);
+  /** where a press under the pointer would land, shown faintly */
+  const [hover, setHover] = useState<PadPoint | null>(null);
   const descriptionId = useId();
   const reasonId = useId();
   const disabled = reason !== null;
@@ -40,8 +42,10 @@ export function Pad({ action, reason, lastPressed, onPress, onPreview }: PadProp
     press(pointOnPad(e.clientX, e.clientY, e.currentTarget.getBoundingClientRect()));
   };
   const onPointerMove = (e: PointerEvent<HTMLButtonElement>) => {
-    if (e.pointerType !== 'touch')
-      onPreview(pointOnPad(e.clientX, e.clientY, e.currentTarget.getBoundingClientRect()));
+    if (e.pointerType === 'touch') return;
+    const p = pointOnPad(e.clientX, e.clientY, e.currentTarget.getBoundingClientRect());
+    setHover(p);
+    onPreview(p);
   };
   const onKeyDown = (e: KeyboardEvent<HTMLButtonElement>) => {
     if (e.altKey || e.ctrlKey || e.metaKey) return;
@@ -67,7 +71,10 @@ export function Pad({ action, reason, lastPressed, onPress, onPreview }: PadProp
       data-action={action.id}
       onPointerDown={onPointerDown}
       onPointerMove={onPointerMove}
-      onPointerLeave={() => onPreview(null)}
+      onPointerLeave={() => {
+        setHover(null);
+        onPreview(null);
+      }}
       onFocus={() => onPreview(point)}
       onBlur={() => onPreview(null)}
       onKeyDown={onKeyDown}
@@ -84,6 +91,7 @@ export function Pad({ action, reason, lastPressed, onPress, onPreview }: PadProp
         <span className="pad-crosshair" style={at(lastPressed)} aria-hidden="true" data-testid="crosshair" />
       )}
       <span className="pad-cursor" style={at(point)} aria-hidden="true" />
+      {hover && !disabled && <span className="pad-hover" style={at(hover)} aria-hidden="true" />}
       <span id={descriptionId} className="visually-hidden">
         {`${action.note}. ${axisText('x', action.x)}; ${axisText('y', action.y)}. Point: ${pointText(point, action.x, action.y)}.`}
       </span>
