@@ -1,8 +1,8 @@
 /**
  * The online mode in headless Chromium: the page opens cleanly and draws the scene at both ends of
  * the supported window sizes, a dive pressed on the palette at chosen points and times ends in the
- * water with a result card, one pad works by keyboard alone, and the worker's simulated clock keeps
- * up with the wall clock. Screenshots and measurements go to test-results/.
+ * water with a result card, one pad works by keyboard alone and one by touch, and the worker's
+ * simulated clock keeps up with the wall clock. Screenshots and measurements go to test-results/.
  */
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { launchChromium, type Browser } from './browser';
@@ -149,6 +149,25 @@ describe('the online mode in a browser', () => {
     await page.keyboard.press('Alt+KeyR');
     await waitForStatus(page, 'ready');
     expect(problems).toEqual([]);
+    await page.close();
+  });
+
+  it('a pad pressed by touch (a tablet) gets the point touched', async () => {
+    const { page, problems } = await openApp(browser.context, url, 1024, 768);
+    await waitForView(page);
+    const cdp = await browser.context.newCDPSession(page);
+    await cdp.send('Emulation.setTouchEmulationEnabled', { enabled: true, maxTouchPoints: 5 });
+    const box = (await pad(page, 'stand backward').boundingBox())!;
+    const touch = { x: box.x + 0.25 * box.width, y: box.y + (1 - 0.8) * box.height };
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [touch] });
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    await waitForStatus(page, 'running');
+    const first = (await sessionState(page)).events[0];
+    expect(first.action).toBe('stand-backward');
+    expect(first.x).toBeCloseTo(0.25, 2);
+    expect(first.y).toBeCloseTo(0.8, 2);
+    expect(problems).toEqual([]);
+    await cdp.detach();
     await page.close();
   });
 
