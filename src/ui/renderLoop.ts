@@ -8,6 +8,7 @@
  */
 import { createDiveScene, PlaybackClock, type DiveScene } from '../view';
 import type { SessionStore } from '../state/sessionStore';
+import { FirstFrameGate } from './firstFrameGate';
 import { FramePacer } from './framePacing';
 import type { OnlineSessionDriver } from './onlineSession';
 
@@ -20,6 +21,7 @@ export class DiveRenderLoop {
   readonly scene: DiveScene;
   private readonly clock = new PlaybackClock();
   private readonly pacer = new FramePacer();
+  private readonly gate: FirstFrameGate;
   /** CSS pixels of the canvas */
   private size = { width: 1, height: 1 };
   private pose: Float32Array | null = null;
@@ -41,6 +43,7 @@ export class DiveRenderLoop {
   ) {
     const s = store.getState();
     this.scene = createDiveScene(canvas, { platform: s.platform });
+    this.gate = new FirstFrameGate(this.scene.renderer.getContext(), canvas);
     this.scene.setCamera(s.camera);
     this.offs.push(
       store.subscribe((next, prev) => {
@@ -106,9 +109,14 @@ export class DiveRenderLoop {
       scene.splash({ x: pelvis[0], z: pelvis[2] }, Math.min(1, entry.speed / FULL_SPLASH_SPEED));
     }
     const splashing = this.splashedAt !== null && wallMs - this.splashedAt < SPLASH_SECONDS * 1000;
+    // the first frame is drawn on a hidden canvas; nothing more until the GPU is done with it
+    const now = performance.now();
+    if (this.gate.waiting) {
+      if (!this.gate.poll(now)) return;
+      this.dirty = true;
+    }
     // a drawn frame costs from its draw to the next animation frame: the browser composites the
     // canvas in between (with software compositing it reads every pixel back)
-    const now = performance.now();
     if (this.drawnAt !== null && this.pacer.drew(now, now - this.drawnAt))
       this.resize(this.size.width, this.size.height);
     this.drawnAt = null;
@@ -117,6 +125,7 @@ export class DiveRenderLoop {
     if (changed && this.pacer.due(now)) {
       if (this.pose && frames.sample(t, this.pose)) scene.setPose(this.pose);
       scene.render();
+      this.gate.drawn(now);
       this.drawnAt = now;
       this.shownTime = t;
       this.dirty = false;

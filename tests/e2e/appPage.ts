@@ -29,12 +29,18 @@ export async function openApp(
   return { page, problems };
 }
 
-/** Waits for the 3D view's first drawn frame (it is built after the palette is ready). */
+/**
+ * Waits for the 3D view's first frame on screen: the view is built after the palette is ready, and
+ * its canvas is shown once the GPU has finished that frame (src/ui/firstFrameGate.ts).
+ */
 export async function waitForView(page: Page, timeout = 60_000): Promise<void> {
-  await page.waitForFunction(() => Number.isFinite(window.__ap?.driver.view?.time), null, {
-    timeout,
-    polling: 50,
-  });
+  await page.waitForFunction(
+    () =>
+      Number.isFinite(window.__ap?.driver.view?.time) &&
+      document.querySelector<HTMLCanvasElement>('canvas.scene-canvas')?.style.visibility === '',
+    null,
+    { timeout, polling: 50 },
+  );
 }
 
 export const sessionState = (page: Page): Promise<SessionState> => page.evaluate(() => window.__ap!.state());

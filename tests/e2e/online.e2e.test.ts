@@ -37,8 +37,8 @@ describe('the online mode in a browser', () => {
     ]) {
       const { page, problems } = await openApp(browser.context, url, width, height);
       // openApp waited for the diver standing ready: the palette could be pressed from readyAt on,
-      // and a press is handled once the page answers (a software renderer's first frame can hold
-      // it for seconds)
+      // and a press is handled once the page answers; the 3D view appears when its first frame is
+      // done (seconds on a software renderer, without holding the page)
       const answersAt = await page.evaluate(() => performance.now());
       await waitForView(page);
       const [readyAt, viewAt] = await page.evaluate(() => [window.__ap!.readyAt!, performance.now()]);
