@@ -11,7 +11,6 @@ export const canStart = (s: SessionState): boolean => s.status === 'ready';
 export const canPause = (s: SessionState): boolean => s.status === 'running' || s.status === 'paused';
 /** Step advances a paused (or not yet started) dive. */
 export const canStep = (s: SessionState): boolean => s.status === 'ready' || s.status === 'paused';
-export const isRunning = (s: SessionState): boolean => s.status === 'running';
 
 /** What the inset shows: the previewed pad, else the current action at its point. */
 export interface InsetSubject {

@@ -5,14 +5,13 @@
  * half somersaults tells past or short of vertical, the feet->head line's sideways lean tells a
  * twisted entry. (MotionReport has no somersault or twist degrees, hence the pose.)
  */
+import { FLAT_ENTRY_ANGLE } from '../analysis/diveAnalysis';
 import type { MotionReport } from '../analysis/report';
 import type { Facing } from '../sports/diving/actions';
 import type { EntryPose } from '../state/sessionStore';
 
 /** deg: an entry closer than this to vertical is clean */
 export const CLEAN_ENTRY_ANGLE = 15;
-/** deg: further than this from vertical is flat (the analysis's FLAT_ENTRY_ANGLE) */
-export const FLAT_ENTRY_ANGLE = 45;
 
 /** off-vertical: a bad entry that none of the others explains (e.g. the body still piked) */
 export type EntryFaultKind = 'over-rotated' | 'short' | 'twisted' | 'flat' | 'off-vertical';

@@ -109,6 +109,10 @@ describe('the online mode in a browser', () => {
     expect(code).toMatch(/^[1-5]\d{2,3}[A-D]$/);
     expect(code).toBe(s.report?.code);
     await expect.poll(() => card.textContent()).toMatch(/flight time\s*\d\.\d\d s/);
+    // the entry in words: clean, or what went wrong
+    expect(await card.textContent()).toMatch(
+      /clean entry|over-rotated|short \(under-rotated\)|twisted|flat|from vertical/,
+    );
     await page.waitForTimeout(300);
     await page.screenshot({ path: `${RESULTS_DIR}/result-card.png` });
     recordMeasurement('pressedDive', { code, name: s.report?.name, entryAngle: s.report?.entryAngle });
