@@ -19,6 +19,14 @@ export interface MotionReport {
   /** half somersaults and half twists, as dive numbers count them */
   somersaults: number;
   twists: number;
+  /** deg: signed rotation behind those counts (+ forward somersault) */
+  somersaultDegrees: number;
+  twistDegrees: number;
+  /** the entry the somersault count calls for, and the one the diver made */
+  expectedEntry: DiveAnalysis['expectedEntry'];
+  entry: DiveAnalysis['entry'];
+  /** s: first water contact */
+  entryTime: number | null;
   position: DiveAnalysis['position'];
   /** s */
   flightTime: number | null;
@@ -57,6 +65,11 @@ export function reportFor(rec: Recording, platform: number, wallSeconds: number)
     problem: a.problem,
     somersaults: a.somersaults,
     twists: a.twists,
+    somersaultDegrees: a.somersaultDegrees,
+    twistDegrees: a.twistDegrees,
+    expectedEntry: a.expectedEntry,
+    entry: a.entry,
+    entryTime: a.entryTime,
     position: a.position,
     flightTime: a.flightTime,
     maxHeight: a.maxHeight,

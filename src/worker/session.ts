@@ -101,7 +101,8 @@ export class OnlineSession {
       phase:
         m.firstWaterContact !== null
           ? 'water'
-          : sim.physics.world.contacts.length > 0
+          : // before the first step no contact has been computed yet: the diver stands ready
+            sim.stepCount === 0 || sim.physics.world.contacts.length > 0
             ? 'platform'
             : 'flight',
     };

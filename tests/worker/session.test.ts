@@ -44,6 +44,7 @@ describe('an online session', () => {
 
   it('refuses an action that cannot follow, saying why', () => {
     const session = new OnlineSession(5, { t: 0, action: 'stand-forward', x: 0.5, y: 0 });
+    expect(session.stats().phase).toBe('platform');
     expect(session.problemWith('pike')).toMatch(/cannot follow/);
     expect(() => session.apply('pike', 0, 0)).toThrow(/cannot follow/);
     expect(session.events).toHaveLength(1);
