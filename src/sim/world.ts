@@ -12,8 +12,13 @@ import { FlatGSSolver } from './solver';
 export const STEP = 0.001;
 /** gravitational acceleration, m/s^2 */
 export const GRAVITY = 9.81;
-/** Gauss-Seidel iterations: 20 cost 35-40 % more for no gain in flight (physics notes 4) */
-export const SOLVER_ITERATIONS = 10;
+/**
+ * Gauss-Seidel iterations. The physics notes used 10; measured here with the implicit PD rows at
+ * 1 ms, 6 keep every invariant the tests guard (angular momentum in flight 1.3e-4, joints 0.06 mm
+ * apart in flight and 0.13 mm standing, passive kinetic energy within 0.16 % in 2 s) and every
+ * authored dive's number and entry, for about a quarter less time per step.
+ */
+export const SOLVER_ITERATIONS = 6;
 
 /** Something that acts on the world every step: a controller, a force model, a sensor. */
 export interface StepHook {
