@@ -175,6 +175,25 @@ function aerial(
   };
 }
 
+/** The extensions before entry: body straight, toes pointed, arms overhead through `armPlane` (deg). */
+function extend(id: DivingActionId, label: string, note: string, armPlane: number): DivingAction {
+  return aerial(
+    id,
+    label,
+    note,
+    EXTEND_BEND,
+    (waist) => ({
+      ...straightLegs,
+      ankle: pointedToes,
+      waist,
+      waistTwist: 0,
+      neck: 0,
+      arms: { plane: armPlane, elevation: 90, elbow: 0 },
+    }),
+    'extension',
+  );
+}
+
 export const DIVING_ACTIONS: readonly DivingAction[] = [
   stand('stand-forward', 'stand forward', 'stand facing the water', 'forward'),
   stand('stand-backward', 'stand backward', 'stand with the back to the water', 'backward'),
@@ -241,36 +260,8 @@ export const DIVING_ACTIONS: readonly DivingAction[] = [
       armL: { plane: -90, elevation: -60, elbow: 120 },
     }),
   ),
-  aerial(
-    'lateral-extend',
-    'lateral extend',
-    'bring the arms laterally over the head',
-    EXTEND_BEND,
-    (waist) => ({
-      ...straightLegs,
-      ankle: pointedToes,
-      waist,
-      waistTwist: 0,
-      neck: 0,
-      arms: { plane: 0, elevation: 90, elbow: 0 },
-    }),
-    'extension',
-  ),
-  aerial(
-    'straight-extend',
-    'straight extend',
-    'bring the arms straight over the head',
-    EXTEND_BEND,
-    (waist) => ({
-      ...straightLegs,
-      ankle: pointedToes,
-      waist,
-      waistTwist: 0,
-      neck: 0,
-      arms: { plane: -90, elevation: 90, elbow: 0 },
-    }),
-    'extension',
-  ),
+  extend('lateral-extend', 'lateral extend', 'bring the arms laterally over the head', 0),
+  extend('straight-extend', 'straight extend', 'bring the arms straight over the head', -90),
 ];
 
 export const DIVING_ACTION_BY_ID: ReadonlyMap<DivingActionId, DivingAction> = new Map(
