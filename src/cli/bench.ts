@@ -78,7 +78,9 @@ const optimizeWall = median(
     return (performance.now() - start) / 1000;
   }),
 );
-console.log(`\n21-sample timing optimization of 101A's last event (5 m), one thread: ${optimizeWall.toFixed(2)} s`);
+console.log(
+  `\n21-sample timing optimization of 101A's last event (5 m), one thread: ${optimizeWall.toFixed(2)} s`,
+);
 console.log(
   JSON.stringify({
     diving: Number((totalSimulated / totalWall).toFixed(2)),
