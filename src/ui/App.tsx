@@ -1,7 +1,11 @@
-/** The online-mode page: the time controls on top, the 3D view, and the palette below it (beside it on wide screens). */
+/**
+ * The page: the time controls on top, the 3D view, the timeline under it once a dive has ended, and
+ * the palette below (beside them on wide screens).
+ */
 import { Palette } from './Palette';
 import { SceneView } from './SceneView';
 import { TimeControls } from './TimeControls';
+import { Timeline } from './Timeline';
 
 export function App() {
   return (
@@ -16,6 +20,7 @@ export function App() {
         </p>
       </header>
       <SceneView />
+      <Timeline />
       <Palette />
     </div>
   );

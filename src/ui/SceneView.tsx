@@ -4,7 +4,7 @@
  */
 import { useEffect, useRef } from 'react';
 import { CAMERA_PRESETS } from '../view';
-import { useDriver, useSession } from './driverContext';
+import { useDriver, useRefiner, useSession } from './driverContext';
 import { Hud } from './Hud';
 import { Inset } from './Inset';
 import { Notices } from './Notices';
@@ -13,6 +13,7 @@ import { ResultCard } from './ResultCard';
 
 export function SceneView() {
   const driver = useDriver();
+  const refiner = useRefiner();
   const canvasRef = useRef<HTMLCanvasElement>(null);
   const camera = useSession((s) => s.camera);
 
@@ -24,7 +25,7 @@ export function SceneView() {
     let cancelled = false;
     const begin = () => {
       if (cancelled) return;
-      const view = new DiveRenderLoop(canvas, driver, driver.store);
+      const view = new DiveRenderLoop(canvas, driver, driver.store, refiner);
       loop = view;
       driver.view = view;
       observer = new ResizeObserver(([entry]) =>
@@ -49,7 +50,7 @@ export function SceneView() {
       if (loop && driver.view === loop) driver.view = null;
       loop?.dispose();
     };
-  }, [driver]);
+  }, [driver, refiner]);
 
   return (
     <section className="stage" aria-label="3D view">

@@ -1,9 +1,11 @@
-/** The online session's driver and the store hooks, for the components. */
+/** The online session's driver, the offline refiner and the store hooks, for the components. */
 import { createContext, useContext } from 'react';
 import { useStore } from 'zustand';
 import { useShallow } from 'zustand/react/shallow';
 import { sessionStore, type SessionState } from '../state/sessionStore';
+import { offlineStore, type OfflineState } from '../state/offlineStore';
 import type { OnlineSessionDriver } from './onlineSession';
+import type { OfflineRefiner } from './offlineRefiner';
 
 export const DriverContext = createContext<OnlineSessionDriver | null>(null);
 
@@ -16,3 +18,15 @@ export function useDriver(): OnlineSessionDriver {
 /** A value of the session's state; React re-renders when it changes (compared shallowly). */
 export const useSession = <T>(selector: (s: SessionState) => T): T =>
   useStore(sessionStore, useShallow(selector));
+
+export const RefinerContext = createContext<OfflineRefiner | null>(null);
+
+export function useRefiner(): OfflineRefiner {
+  const refiner = useContext(RefinerContext);
+  if (!refiner) throw new Error('no offline refiner: render inside <RefinerContext.Provider>');
+  return refiner;
+}
+
+/** A value of the offline refinement's state (compared shallowly). */
+export const useOffline = <T>(selector: (s: OfflineState) => T): T =>
+  useStore(offlineStore, useShallow(selector));

@@ -57,12 +57,7 @@ export class OnlineSessionDriver {
   ) {
     const set = store.setState;
     this.offs.push(
-      client.on('ready', (m) => {
-        this.geometry = m.geometry;
-        this.frames = new FrameBuffer(m.geometry.length, FRAME_SECONDS);
-        this.entryWatch = new EntryWatch(m.geometry);
-        this.generation++;
-      }),
+      client.on('ready', (m) => this.adopt(m.geometry)),
       client.on('frames', (m) => {
         this.frames?.push(m.t0, m.interval, m.count, m.states);
         this.entryWatch?.push(m.t0, m.interval, m.count, m.states);
@@ -73,6 +68,14 @@ export class OnlineSessionDriver {
       ),
       client.on('error', (m) => set(failed(`simulation error: ${m.message}`))),
     );
+  }
+
+  /** A new diver (a new session or an opened motion): empty frames, a new water-entry watch. */
+  adopt(geometry: readonly LinkGeometry[]): void {
+    this.geometry = geometry;
+    this.frames = new FrameBuffer(geometry.length, FRAME_SECONDS);
+    this.entryWatch = new EntryWatch(geometry);
+    this.generation++;
   }
 
   private get state() {

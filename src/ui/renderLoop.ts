@@ -11,6 +11,7 @@ import type { SessionStore } from '../state/sessionStore';
 import { FirstFrameGate } from './firstFrameGate';
 import { FramePacer } from './framePacing';
 import type { OnlineSessionDriver } from './onlineSession';
+import type { OfflineRefiner } from './offlineRefiner';
 
 /** s after the entry during which the splash animates */
 const SPLASH_SECONDS = 2.5;
@@ -26,6 +27,8 @@ export class DiveRenderLoop {
   private size = { width: 1, height: 1 };
   private pose: Float32Array | null = null;
   private generation = -1;
+  /** the refiner's recording drawn last */
+  private revision = -1;
   private frameRequest = 0;
   private lastWall = 0;
   private shownTime = NaN;
@@ -40,6 +43,7 @@ export class DiveRenderLoop {
     canvas: HTMLCanvasElement,
     private readonly driver: OnlineSessionDriver,
     private readonly store: SessionStore,
+    private readonly refiner: OfflineRefiner,
   ) {
     const s = store.getState();
     this.scene = createDiveScene(canvas, { platform: s.platform });
@@ -51,6 +55,7 @@ export class DiveRenderLoop {
         if (next.platform !== prev.platform) this.scene.setPlatform(next.platform);
         this.dirty = true;
       }),
+      refiner.store.subscribe(() => (this.dirty = true)),
     );
     // forced colours and "more contrast" do not restyle a WebGL canvas: the scene switches its own
     const contrast = matchMedia('(forced-colors: active), (prefers-contrast: more)');
@@ -100,9 +105,19 @@ export class DiveRenderLoop {
       this.dirty = true;
     }
     const { status, speed, camera } = this.store.getState();
-    // stopped (ready, paused, stepped, finished): no lag, the drawn time eases to the newest frame
-    const t = this.clock.advance(wallDt, frames.latestTime, status === 'running' ? speed : 0);
+    // offline: the recording at the playhead (scrubbed or playing); online: the stream, and when
+    // stopped (ready, paused, stepped, finished) no lag, the drawn time eases to the newest frame
+    const offline = this.refiner.store.getState().active;
+    const t = offline
+      ? this.refiner.tick(wallMs, wallDt, speed)
+      : this.clock.advance(wallDt, frames.latestTime, status === 'running' ? speed : 0);
+    if (this.revision !== this.refiner.revision) {
+      this.revision = this.refiner.revision;
+      this.dirty = true;
+    }
     const entry = driver.entryWatch?.entry;
+    // scrubbed back before the entry: the splash can come again
+    if (entry && this.splashedAt !== null && t < entry.time) this.splashedAt = null;
     if (entry && this.splashedAt === null && t >= entry.time) {
       this.splashedAt = wallMs;
       const { pelvis } = entry.pose;

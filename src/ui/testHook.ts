@@ -3,18 +3,23 @@
  * session's driver, its worker client and the store, plus two helpers:
  *   __ap.stepTo(t)  pauses the dive and advances it to simulated time t (s), exactly, resolving
  *                   with the live numbers there; a press on a pad then applies at t;
- *   __ap.state()    the store's current state.
+ *   __ap.state()    the store's current state; __ap.offline() the offline refinement's.
  * It changes nothing by itself; normal use never touches it.
  */
 import type { LiveStats } from '../worker/protocol';
 import type { SessionState } from '../state/sessionStore';
 import type { OnlineSessionDriver } from './onlineSession';
+import type { OfflineRefiner } from './offlineRefiner';
+import type { OfflineState } from '../state/offlineStore';
 
 export interface TestHook {
   readonly driver: OnlineSessionDriver;
   readonly client: OnlineSessionDriver['client'];
   readonly store: OnlineSessionDriver['store'];
   state(): SessionState;
+  /** the offline refinement: timeline edits, undo/redo, the playhead */
+  readonly refiner: OfflineRefiner;
+  offline(): OfflineState;
   stepTo(t: number): Promise<LiveStats | null>;
   /** ms after navigation when the palette could first be pressed */
   readyAt: number | null;
@@ -26,12 +31,14 @@ declare global {
   }
 }
 
-export function installTestHook(driver: OnlineSessionDriver): TestHook {
+export function installTestHook(driver: OnlineSessionDriver, refiner: OfflineRefiner): TestHook {
   const hook: TestHook = {
     driver,
     client: driver.client,
     store: driver.store,
     state: () => driver.store.getState(),
+    refiner,
+    offline: () => refiner.store.getState(),
     async stepTo(t) {
       driver.pause();
       const stopped = await new Promise<LiveStats>((resolve) => {

@@ -8,6 +8,9 @@ import type { LinkGeometry } from '../sim/character/geometry';
 import type { FromWorker, MotionEventData, ToWorker } from './protocol';
 
 type Message<T extends FromWorker['type']> = Extract<FromWorker, { type: T }>;
+/** The worker's answer to an offline load or edit: the new recording from a frame on, or why not. */
+export type Resimulated = Message<'resimulated'>;
+export type ResimulationAnswer = Resimulated | { type: 'refused'; reason: string };
 type Listener<T extends FromWorker['type']> = (message: Message<T>) => void;
 
 export class SimulationClient {
@@ -78,6 +81,30 @@ export class SimulationClient {
     return new Promise((resolve) => {
       this.pending.set(requestId, (m) => resolve(m.type === 'preview' ? m.states : new Float32Array()));
       this.send({ type: 'preview', action, x, y, requestId });
+    });
+  }
+
+  /** Offline: simulates a whole motion; the answer holds every frame (fromFrame 0). */
+  load(platform: 5 | 10, events: MotionEventData[]): Promise<ResimulationAnswer> {
+    return this.resimulation((requestId) => ({ type: 'load', platform, events, requestId }));
+  }
+
+  /** Offline: the edited events, resimulated from the snapshot before the earliest change. */
+  edit(events: MotionEventData[]): Promise<ResimulationAnswer> {
+    return this.resimulation((requestId) => ({ type: 'edit', events, requestId }));
+  }
+
+  private resimulation(command: (requestId: number) => ToWorker): Promise<ResimulationAnswer> {
+    const requestId = this.nextRequest++;
+    return new Promise((resolve) => {
+      this.pending.set(requestId, (m) =>
+        resolve(
+          m.type === 'resimulated'
+            ? m
+            : { type: 'refused', reason: m.type === 'refused' ? m.reason : 'no answer' },
+        ),
+      );
+      this.send(command(requestId));
     });
   }
 

@@ -113,6 +113,10 @@ describe('the online mode in a browser', () => {
     expect(await card.textContent()).toMatch(
       /clean entry|over-rotated|short \(under-rotated\)|twisted|flat|from vertical/,
     );
+    // the dive ended: its events are on the timeline, resimulated by the worker's offline mode
+    const timeline = page.getByRole('region', { name: 'timeline' });
+    await timeline.waitFor();
+    await expect.poll(() => timeline.locator('.timeline-marker').count()).toBe(4);
     await page.waitForTimeout(300);
     await page.screenshot({ path: `${RESULTS_DIR}/result-card.png` });
     recordMeasurement('pressedDive', { code, name: s.report?.name, entryAngle: s.report?.entryAngle });

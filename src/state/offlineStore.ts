@@ -1,0 +1,54 @@
+/**
+ * The offline refinement's store (zustand): the dive's events under edit with their undo history,
+ * the selected event, the cursor time (mirrored a few times a second while playing; the render
+ * loop reads the playhead itself), the recording's length, whether edits resimulate at once, and
+ * the last refusal. Frames never pass through it.
+ */
+import { createStore } from 'zustand/vanilla';
+import type { MotionEventData } from '../worker/protocol';
+import { historyOf, type History } from './history';
+import type { Platform } from './sessionStore';
+
+export interface OfflineState {
+  /** the timeline is shown: a dive has ended, or a motion was opened */
+  active: boolean;
+  platform: Platform;
+  history: History<MotionEventData[]>;
+  /** the events the recording on screen was simulated from */
+  simulated: MotionEventData[];
+  /** index of the selected event, null when none */
+  selected: number | null;
+  /** s */
+  cursor: number;
+  /** s: the recording's length */
+  duration: number;
+  playing: boolean;
+  /** resimulate after each edit (else on "Resimulate") */
+  autoResimulate: boolean;
+  /** a load or edit is with the worker */
+  resimulating: boolean;
+  /** 1 ms steps the last resimulation took (from the snapshot before the earliest change) */
+  lastSteps: number | null;
+  /** why the last edit was refused, until the next edit */
+  refusal: string | null;
+}
+
+export const initialOfflineState = (): OfflineState => ({
+  active: false,
+  platform: 10,
+  history: historyOf<MotionEventData[]>([]),
+  simulated: [],
+  selected: null,
+  cursor: 0,
+  duration: 0,
+  playing: false,
+  autoResimulate: true,
+  resimulating: false,
+  lastSteps: null,
+  refusal: null,
+});
+
+export const createOfflineStore = () => createStore<OfflineState>()(initialOfflineState);
+export type OfflineStore = ReturnType<typeof createOfflineStore>;
+
+export const offlineStore: OfflineStore = createOfflineStore();

@@ -1,0 +1,55 @@
+/**
+ * The edits of a dive's events on the timeline, as pure functions: retime an event (kept between
+ * its neighbours, the first stand fixed at t = 0, times on whole milliseconds), move its point on
+ * the pad, delete it. Each returns the new events, or the reason the edit is refused (the action
+ * table's sequenceProblem), so a refused edit changes nothing.
+ */
+import { sequenceProblem } from '../sports/diving/actions';
+import type { MotionEventData } from '../worker/protocol';
+import type { PadPoint } from './sessionStore';
+
+export type EditResult = { events: MotionEventData[] } | { refused: string };
+
+/** s: the smallest gap between two events (one simulation step) */
+export const MIN_GAP = 0.001;
+
+const ms = (t: number) => Math.round(t * 1000) / 1000;
+
+/** The time event i may take: whole ms, after the one before it and before the one after it. */
+export function clampedTime(
+  events: readonly MotionEventData[],
+  i: number,
+  t: number,
+  end = Infinity,
+): number {
+  if (i === 0) return 0;
+  const lo = events[i - 1].t + MIN_GAP;
+  const hi = Math.min(end, i + 1 < events.length ? events[i + 1].t - MIN_GAP : Infinity);
+  return ms(Math.min(hi, Math.max(lo, ms(t))));
+}
+
+function checked(events: MotionEventData[]): EditResult {
+  const problem = sequenceProblem(events.map((e) => e.action));
+  return problem ? { refused: problem } : { events };
+}
+
+export function retimed(events: readonly MotionEventData[], i: number, t: number, end?: number): EditResult {
+  if (!events[i]) return { refused: `there is no event ${i + 1}` };
+  return checked(events.map((e, k) => (k === i ? { ...e, t: clampedTime(events, i, t, end) } : e)));
+}
+
+export function repointed(events: readonly MotionEventData[], i: number, p: PadPoint): EditResult {
+  if (!events[i]) return { refused: `there is no event ${i + 1}` };
+  return checked(events.map((e, k) => (k === i ? { ...e, x: p.x, y: p.y } : e)));
+}
+
+export function removed(events: readonly MotionEventData[], i: number): EditResult {
+  if (!events[i]) return { refused: `there is no event ${i + 1}` };
+  if (events.length === 1) return { refused: 'a dive needs at least its stand' };
+  return checked(events.filter((_, k) => k !== i));
+}
+
+/** The same events (times, actions and points)? */
+export const sameEvents = (a: readonly MotionEventData[], b: readonly MotionEventData[]): boolean =>
+  a.length === b.length &&
+  a.every((e, i) => e.t === b[i].t && e.action === b[i].action && e.x === b[i].x && e.y === b[i].y);

@@ -1,0 +1,100 @@
+/**
+ * The offline refinement panel, shown after a dive ends (or a motion is opened): play the
+ * recording, undo/redo (Ctrl/Cmd+Z, Shift+Ctrl/Cmd+Z), delete the selected event, resimulate
+ * after each edit or on demand, the reason an edit was refused, and the timeline's track.
+ */
+import { useEffect } from 'react';
+import { canRedo, canUndo } from '../state/history';
+import { sameEvents } from '../state/timelineEdits';
+import { useOffline, useRefiner } from './driverContext';
+import { secondsText } from './timelineMath';
+import { TimelineTrack } from './TimelineTrack';
+
+export function Timeline() {
+  const refiner = useRefiner();
+  const s = useOffline((s) => ({
+    active: s.active,
+    playing: s.playing,
+    undo: canUndo(s.history),
+    redo: canRedo(s.history),
+    selected: s.selected,
+    auto: s.autoResimulate,
+    stale: !sameEvents(s.history.present, s.simulated),
+    resimulating: s.resimulating,
+    lastSteps: s.lastSteps,
+    refusal: s.refusal,
+    duration: s.duration,
+  }));
+
+  useEffect(() => {
+    if (!s.active) return;
+    const onKey = (e: KeyboardEvent) => {
+      if (!(e.ctrlKey || e.metaKey) || e.altKey) return;
+      const key = e.key.toLowerCase();
+      if (key !== 'z' && key !== 'y') return;
+      e.preventDefault();
+      if (key === 'y' || e.shiftKey) void refiner.redo();
+      else void refiner.undo();
+    };
+    window.addEventListener('keydown', onKey);
+    return () => window.removeEventListener('keydown', onKey);
+  }, [refiner, s.active]);
+
+  if (!s.active) return null;
+  return (
+    <section className="timeline" aria-label="timeline">
+      <div className="timeline-tools" role="toolbar" aria-label="timeline tools">
+        <button type="button" className="primary" onClick={() => refiner.togglePlay()}>
+          {s.playing ? 'Pause recording' : 'Play recording'}
+        </button>
+        <button
+          type="button"
+          disabled={!s.undo}
+          aria-keyshortcuts="Control+Z Meta+Z"
+          onClick={() => void refiner.undo()}
+        >
+          Undo
+        </button>
+        <button
+          type="button"
+          disabled={!s.redo}
+          aria-keyshortcuts="Shift+Control+Z Shift+Meta+Z"
+          onClick={() => void refiner.redo()}
+        >
+          Redo
+        </button>
+        <button
+          type="button"
+          disabled={s.selected === null}
+          onClick={() => s.selected !== null && void refiner.remove(s.selected)}
+        >
+          Delete event
+        </button>
+        <label className="switch">
+          <input
+            type="checkbox"
+            checked={s.auto}
+            onChange={(e) => refiner.setAutoResimulate(e.target.checked)}
+          />
+          resimulate after each edit
+        </label>
+        <button type="button" disabled={!s.stale || s.resimulating} onClick={() => void refiner.resimulate()}>
+          Resimulate
+        </button>
+        <span className="timeline-status" aria-live="polite">
+          {s.resimulating
+            ? 'resimulating…'
+            : s.stale
+              ? 'edited: not resimulated yet'
+              : `${secondsText(s.duration)} recorded${s.lastSteps !== null ? ` · last resimulation ${s.lastSteps} steps of 1 ms` : ''}`}
+        </span>
+      </div>
+      {s.refusal && (
+        <p className="timeline-refusal" role="alert">
+          Edit refused: {s.refusal}
+        </p>
+      )}
+      <TimelineTrack />
+    </section>
+  );
+}

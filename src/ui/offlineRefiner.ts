@@ -1,0 +1,206 @@
+/**
+ * The offline refinement's driver (thesis 4.3.1): loads a finished dive (or an opened motion) into
+ * the worker's offline simulation, applies the timeline's edits with undo/redo, asks the worker to
+ * resimulate (from the snapshot before the earliest change), and keeps the whole recording for the
+ * render loop, which shows it at the playhead. The worker computes every frame; this only stores
+ * them (in the session driver's FrameBuffer, never in React state).
+ */
+import type { SimulationClient, ResimulationAnswer } from '../worker/client';
+import type { MotionEventData } from '../worker/protocol';
+import { FRAME_BODY_STRIDE } from '../worker/protocol';
+import type { OfflineStore } from '../state/offlineStore';
+import type { PadPoint, Platform, SessionStore } from '../state/sessionStore';
+import { canRedo, canUndo, dropped, historyOf, recorded, redone, undone } from '../state/history';
+import { removed, repointed, retimed, sameEvents, type EditResult } from '../state/timelineEdits';
+import { EntryWatch } from './entryWatch';
+import type { OnlineSessionDriver } from './onlineSession';
+import { Playhead } from './playhead';
+
+/** ms between the cursor's mirrored updates while playing */
+const CURSOR_EVERY_MS = 100;
+
+export class OfflineRefiner {
+  readonly playhead = new Playhead();
+  /** every frame of the recording on screen, frame after frame */
+  private states = new Float32Array(0);
+  private frameInterval = 0.008;
+  private cursorShownAt = 0;
+  /** bumped on every new recording, so the view draws again */
+  revision = 0;
+  private readonly offs: (() => void)[] = [];
+
+  constructor(
+    readonly client: SimulationClient,
+    readonly online: OnlineSessionDriver,
+    readonly store: OfflineStore,
+    readonly session: SessionStore,
+  ) {
+    this.offs.push(
+      session.subscribe((next, prev) => {
+        if (next.status === prev.status) return;
+        if (next.status === 'finished') void this.open(next.platform, next.events);
+        else if (next.status === 'loading') this.close();
+      }),
+    );
+  }
+
+  private get state() {
+    return this.store.getState();
+  }
+
+  /** Opens a motion on the timeline and simulates it whole. */
+  async open(platform: Platform, events: MotionEventData[]): Promise<boolean> {
+    this.playhead.playing = false;
+    this.store.setState({
+      active: true,
+      platform,
+      history: historyOf(events),
+      selected: null,
+      refusal: null,
+      playing: false,
+      resimulating: true,
+    });
+    // the view shows this motion's tower
+    if (this.session.getState().platform !== platform) this.session.setState({ platform });
+    return this.took(events, await this.client.load(platform, events));
+  }
+
+  /** Back to the online mode (a restart): the timeline goes. */
+  close(): void {
+    this.playhead.playing = false;
+    this.store.setState({ active: false, playing: false, selected: null, refusal: null });
+  }
+
+  /** Asks the worker for the recording of the present events (if it is not that already). */
+  async resimulate(): Promise<boolean> {
+    const events = this.state.history.present;
+    if (sameEvents(events, this.state.simulated) && !this.state.resimulating) return true;
+    this.store.setState({ resimulating: true });
+    return this.took(events, await this.client.edit(events));
+  }
+
+  private took(events: MotionEventData[], answer: ResimulationAnswer): boolean {
+    if (answer.type === 'refused') {
+      // the worker refused what the checks let through: the edit is taken back
+      this.store.setState((s) => ({
+        resimulating: false,
+        refusal: answer.reason,
+        history: dropped(s.history),
+      }));
+      return false;
+    }
+    const bodies = answer.geometry.length;
+    const frameSize = bodies * FRAME_BODY_STRIDE;
+    const all = new Float32Array(answer.frameCount * frameSize);
+    all.set(this.states.subarray(0, Math.min(answer.fromFrame * frameSize, this.states.length, all.length)));
+    all.set(
+      answer.frames.states.subarray(0, all.length - answer.fromFrame * frameSize),
+      answer.fromFrame * frameSize,
+    );
+    this.states = all;
+    this.frameInterval = answer.frames.interval;
+    this.showRecording(answer);
+    const duration = Math.max(0, (answer.frameCount - 1) * this.frameInterval);
+    this.playhead.seek(this.playhead.time, duration);
+    this.revision++;
+    this.store.setState({
+      simulated: events,
+      duration,
+      cursor: this.playhead.time,
+      resimulating: false,
+      lastSteps: answer.steps,
+    });
+    return true;
+  }
+
+  /** The whole recording into the view's frame buffer and a new water-entry watch; the report in. */
+  private showRecording(answer: Extract<ResimulationAnswer, { type: 'resimulated' }>): void {
+    const { online } = this;
+    if (!online.frames || online.frames.bodies !== answer.geometry.length) online.adopt(answer.geometry);
+    online.frames!.clear();
+    online.frames!.push(0, this.frameInterval, answer.frameCount, this.states);
+    const watch = new EntryWatch(answer.geometry);
+    watch.push(0, this.frameInterval, answer.frameCount, this.states);
+    online.entryWatch = watch;
+    this.session.setState({ report: answer.report, entryPose: watch.entry?.pose ?? null });
+  }
+
+  /** An edit of the events: refused with its reason, or recorded (and resimulated if automatic). */
+  private async apply(result: EditResult, selected = this.state.selected): Promise<boolean> {
+    if ('refused' in result) {
+      this.store.setState({ refusal: result.refused });
+      return false;
+    }
+    if (sameEvents(result.events, this.state.history.present)) return true;
+    this.store.setState((s) => ({ history: recorded(s.history, result.events), refusal: null, selected }));
+    return this.state.autoResimulate ? this.resimulate() : true;
+  }
+
+  select(i: number | null): void {
+    this.store.setState({ selected: i });
+  }
+
+  retime(i: number, t: number): Promise<boolean> {
+    return this.apply(retimed(this.state.history.present, i, t, this.state.duration));
+  }
+
+  /** Moves the selected event (if it is of `action`) to `point` on its pad. */
+  repoint(i: number, point: PadPoint): Promise<boolean> {
+    return this.apply(repointed(this.state.history.present, i, point));
+  }
+
+  remove(i: number): Promise<boolean> {
+    return this.apply(removed(this.state.history.present, i), null);
+  }
+
+  undo(): Promise<boolean> {
+    if (!canUndo(this.state.history)) return Promise.resolve(false);
+    return this.moveInHistory(undone);
+  }
+
+  redo(): Promise<boolean> {
+    if (!canRedo(this.state.history)) return Promise.resolve(false);
+    return this.moveInHistory(redone);
+  }
+
+  private moveInHistory(move: typeof undone<MotionEventData[]>): Promise<boolean> {
+    this.store.setState((s) => {
+      const history = move(s.history);
+      const selected = s.selected !== null && s.selected < history.present.length ? s.selected : null;
+      return { history, selected, refusal: null };
+    });
+    return this.state.autoResimulate ? this.resimulate() : Promise.resolve(true);
+  }
+
+  setAutoResimulate(on: boolean): void {
+    this.store.setState({ autoResimulate: on });
+    if (on) void this.resimulate();
+  }
+
+  /** The cursor moved by the user: the frame there is shown at once. */
+  seek(t: number): void {
+    this.playhead.seek(t, this.state.duration);
+    this.store.setState({ cursor: this.playhead.time });
+  }
+
+  togglePlay(): void {
+    if (this.playhead.playing) this.playhead.playing = false;
+    else this.playhead.play(this.state.duration);
+    this.store.setState({ playing: this.playhead.playing, cursor: this.playhead.time });
+  }
+
+  /** The render loop's frame: advances the playhead; the cursor's mirror is updated a few times a second. */
+  tick(wallMs: number, wallDt: number, speed: number): number {
+    const wasPlaying = this.playhead.playing;
+    const t = this.playhead.advance(wallDt, speed, this.state.duration);
+    if (wasPlaying && (!this.playhead.playing || wallMs - this.cursorShownAt >= CURSOR_EVERY_MS)) {
+      this.cursorShownAt = wallMs;
+      this.store.setState({ cursor: t, playing: this.playhead.playing });
+    }
+    return t;
+  }
+
+  dispose(): void {
+    for (const off of this.offs) off();
+  }
+}

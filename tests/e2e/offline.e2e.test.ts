@@ -1,0 +1,140 @@
+/**
+ * The offline refinement in headless Chromium: a shipped dive opened on the timeline, an event
+ * moved by keyboard changes the outcome (resimulated in the worker), undo and redo bring each
+ * outcome back exactly, a refused deletion changes nothing, a pad press moves the selected event's
+ * point, and the cursor slider scrubs the recording (the view shows the frame at the cursor).
+ */
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import type { Page } from 'playwright-core';
+import { launchChromium, type Browser } from './browser';
+import { openApp, pressPad, sessionState, waitForView } from './appPage';
+import { recordMeasurement, RESULTS_DIR } from './measurements';
+import type { MotionEventData } from '../../src/worker/protocol';
+
+const url = inject('appUrl');
+let browser: Browser;
+
+beforeAll(async () => {
+  browser = await launchChromium();
+});
+afterAll(async () => {
+  await browser?.close();
+});
+
+/** public/motions/diving/105b-5m.json */
+const DIVE_105B: MotionEventData[] = [
+  { t: 0, action: 'stand-forward', x: 0.998, y: 0.614 },
+  { t: 0.461, action: 'crouch-arms-up', x: 0.802, y: 0.003 },
+  { t: 0.826, action: 'takeoff-forward', x: 0.695, y: 0.999 },
+  { t: 0.923, action: 'pike', x: 0, y: 0.059 },
+  { t: 2.216, action: 'straight-extend', x: 0.199, y: 0.024 },
+];
+
+const outcome = (page: Page) =>
+  page.evaluate(() => {
+    const r = window.__ap!.state().report!;
+    return { entryAngle: r.entryAngle, code: r.code, duration: window.__ap!.offline().duration };
+  });
+
+const settled = (page: Page) =>
+  page.waitForFunction(() => {
+    const o = window.__ap!.offline();
+    return !o.resimulating && o.simulated === o.history.present;
+  });
+
+describe('the offline refinement in a browser', () => {
+  it('retime by keyboard, undo, redo, refusals, a pad edit, and scrubbing', async () => {
+    const { page, problems } = await openApp(browser.context, url, 1280, 800);
+    await waitForView(page);
+    await page.evaluate((events) => window.__ap!.refiner.open(5, events), DIVE_105B);
+    await settled(page);
+    const timeline = page.getByRole('region', { name: 'timeline' });
+    await expect.poll(() => timeline.locator('.timeline-marker').count()).toBe(5);
+    const original = await outcome(page);
+    expect(original.code).toBe('105B');
+
+    // the pike 100 ms later, by keyboard: the worker resimulates from the snapshot before it
+    const pike = timeline.getByRole('button', { name: 'pike at 0.923 s' });
+    await pike.focus();
+    await page.keyboard.press('Shift+ArrowRight');
+    await settled(page);
+    await expect.poll(() => timeline.getByRole('button', { name: 'pike at 1.023 s' }).count()).toBe(1);
+    const later = await outcome(page);
+    expect(later.entryAngle).not.toBe(original.entryAngle);
+    const o = await page.evaluate(() => window.__ap!.offline());
+    // resimulated from the saved state before the pike, not from zero
+    expect(o.lastSteps).toBeLessThan(o.duration * 1000);
+    recordMeasurement('offlineEdit', {
+      stepsResimulated: o.lastSteps,
+      recordingMs: Math.round(o.duration * 1000),
+    });
+
+    // Alt: 1 ms; then undo both and redo both, each outcome exactly as before
+    await page.keyboard.press('Alt+ArrowLeft');
+    await settled(page);
+    expect(await page.evaluate(() => window.__ap!.offline().history.present[3].t)).toBe(1.022);
+    await page.keyboard.press('Control+z');
+    await page.keyboard.press('Control+z');
+    await settled(page);
+    expect(await outcome(page)).toEqual(original);
+    await page.keyboard.press('Shift+Control+z');
+    await settled(page);
+    expect(await outcome(page)).toEqual(later);
+    await page.getByRole('button', { name: 'Redo' }).click();
+    await settled(page);
+    expect(await page.evaluate(() => window.__ap!.offline().history.present[3].t)).toBe(1.022);
+
+    // deleting the takeoff is refused with the reason, and nothing changes
+    const before = await page.evaluate(() => window.__ap!.offline().history.present);
+    await timeline.getByRole('button', { name: /^takeoff forward at/ }).click();
+    await page.getByRole('button', { name: 'Delete event' }).click();
+    await expect.poll(() => timeline.getByRole('alert').textContent()).toMatch(/Edit refused: event \d/);
+    expect(await page.evaluate(() => window.__ap!.offline().history.present)).toEqual(before);
+
+    // the selected takeoff's point on its pad, and a press elsewhere there moves it
+    await expect
+      .poll(() =>
+        page.getByRole('button', { name: 'takeoff forward', exact: true }).getByTestId('crosshair').count(),
+      )
+      .toBe(1);
+    await pressPad(page, 'takeoff forward', 0.3, 0.5);
+    await settled(page);
+    const takeoff = await page.evaluate(() => window.__ap!.offline().history.present[2]);
+    expect(takeoff.x).toBeCloseTo(0.3, 1);
+    expect(takeoff.y).toBeCloseTo(0.5, 1);
+
+    // scrubbing: the slider's keys, and the view shows the frame at the cursor at once
+    const slider = timeline.getByRole('slider', { name: 'time in the recording' });
+    await slider.focus();
+    await page.keyboard.press('End');
+    const duration = await page.evaluate(() => window.__ap!.offline().duration);
+    expect(await slider.getAttribute('aria-valuetext')).toBe(`${duration.toFixed(3)} s`);
+    await page.keyboard.press('Home');
+    await page.keyboard.press('PageUp');
+    await page.keyboard.press('PageUp');
+    await page.keyboard.press('ArrowRight');
+    expect(await slider.getAttribute('aria-valuetext')).toBe('0.510 s');
+    await page.waitForFunction(() => Math.abs(window.__ap!.driver.view!.time - 0.51) < 1e-9);
+    // dragging on the track
+    const box = (await timeline.locator('.timeline-track').boundingBox())!;
+    await page.mouse.move(box.x + box.width * 0.5, box.y + 5);
+    await page.mouse.down();
+    await page.mouse.move(box.x + box.width * 0.75, box.y + 5, { steps: 4 });
+    await page.mouse.up();
+    const cursor = await page.evaluate(() => window.__ap!.offline().cursor);
+    expect(cursor).toBeCloseTo(duration * 0.75, 1);
+    await page.waitForFunction((c) => Math.abs(window.__ap!.driver.view!.time - c) < 1e-9, cursor);
+
+    // playing the recording at 0.25x moves the cursor and stops at the end
+    await page.getByRole('button', { name: '0.25x' }).click();
+    await page.getByRole('button', { name: 'Play recording' }).click();
+    await page.waitForTimeout(400);
+    const t = await page.evaluate(() => window.__ap!.driver.view!.time);
+    expect(t).toBeGreaterThan(cursor);
+    expect(t - cursor).toBeLessThan(0.25);
+    await page.screenshot({ path: `${RESULTS_DIR}/timeline.png` });
+    expect((await sessionState(page)).report).not.toBeNull();
+    expect(problems).toEqual([]);
+    await page.close();
+  });
+});

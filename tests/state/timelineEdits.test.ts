@@ -1,0 +1,51 @@
+/** Timeline edits: retiming keeps the order and whole ms, the first stand stays at 0, refusals change nothing. */
+import { describe, expect, it } from 'vitest';
+import { clampedTime, removed, repointed, retimed, sameEvents } from '../../src/state/timelineEdits';
+import type { MotionEventData } from '../../src/worker/protocol';
+
+const dive: MotionEventData[] = [
+  { t: 0, action: 'stand-forward', x: 0.5, y: 0 },
+  { t: 0.4, action: 'crouch-arms-up', x: 0.9, y: 0.2 },
+  { t: 0.9, action: 'takeoff-forward', x: 0.4, y: 0.9 },
+  { t: 1.3, action: 'tuck', x: 0.5, y: 0.5 },
+];
+
+describe('timeline edits', () => {
+  it('retimes an event to whole milliseconds between its neighbours', () => {
+    const r = retimed(dive, 2, 0.7234);
+    expect('events' in r && r.events[2].t).toBe(0.723);
+    const early = retimed(dive, 2, 0.1);
+    expect('events' in early && early.events[2].t).toBe(0.401);
+    const late = retimed(dive, 2, 5);
+    expect('events' in late && late.events[2].t).toBe(1.299);
+    const last = retimed(dive, 3, 9, 2.5);
+    expect('events' in last && last.events[3].t).toBe(2.5);
+    expect(clampedTime(dive, 0, 0.3)).toBe(0);
+  });
+
+  it('moves an event on its pad', () => {
+    const r = repointed(dive, 1, { x: 0.1, y: 0.3 });
+    expect('events' in r && r.events[1]).toEqual({ t: 0.4, action: 'crouch-arms-up', x: 0.1, y: 0.3 });
+  });
+
+  it('refuses, with the reason, a deletion that breaks the sequence, and never changes its input', () => {
+    const copy = structuredClone(dive);
+    const r = removed(dive, 2);
+    expect('refused' in r && r.refused).toMatch(/event 3/);
+    expect(removed(dive, 9)).toEqual({ refused: 'there is no event 10' });
+    expect(removed([dive[0]], 0)).toEqual({ refused: 'a dive needs at least its stand' });
+    expect(dive).toEqual(copy);
+  });
+
+  it('deletes an event whose removal leaves a valid dive', () => {
+    const r = removed(dive, 3);
+    expect('events' in r && r.events.length).toBe(3);
+  });
+
+  it('compares events by time, action and point', () => {
+    expect(sameEvents(dive, structuredClone(dive))).toBe(true);
+    expect(sameEvents(dive, dive.slice(1))).toBe(false);
+    const r = retimed(dive, 1, 0.41);
+    expect('events' in r && sameEvents(dive, r.events)).toBe(false);
+  });
+});
