@@ -2,10 +2,11 @@
  * The offline refinement's store (zustand): the dive's events under edit with their undo history,
  * the selected event, the cursor time (mirrored a few times a second while playing; the render
  * loop reads the playhead itself), the recording's length, whether edits resimulate at once, and
- * the last refusal. Frames never pass through it.
+ * the last refusal, and a notice about the last motion opened. Frames never pass through it.
  */
 import { createStore } from 'zustand/vanilla';
 import type { MotionEventData } from '../worker/protocol';
+import type { RecentMotion } from '../motion/library';
 import { historyOf, type History } from './history';
 import type { Platform } from './sessionStore';
 
@@ -13,6 +14,8 @@ export interface OfflineState {
   /** the timeline is shown: a dive has ended, or a motion was opened */
   active: boolean;
   platform: Platform;
+  /** the motion's title, if it has one */
+  title: string | null;
   history: History<MotionEventData[]>;
   /** the events the recording on screen was simulated from */
   simulated: MotionEventData[];
@@ -31,11 +34,21 @@ export interface OfflineState {
   lastSteps: number | null;
   /** why the last edit was refused, until the next edit */
   refusal: string | null;
+  /** about the last motion opened (a link, a demo, a file): why it could not be, or how it replayed */
+  notice: MotionNotice | null;
+  /** the motions kept before others were opened, newest first */
+  recent: readonly RecentMotion[];
+}
+
+export interface MotionNotice {
+  readonly tone: 'problem' | 'info';
+  readonly text: string;
 }
 
 export const initialOfflineState = (): OfflineState => ({
   active: false,
   platform: 10,
+  title: null,
   history: historyOf<MotionEventData[]>([]),
   simulated: [],
   selected: null,
@@ -46,6 +59,8 @@ export const initialOfflineState = (): OfflineState => ({
   resimulating: false,
   lastSteps: null,
   refusal: null,
+  notice: null,
+  recent: [],
 });
 
 export const createOfflineStore = () => createStore<OfflineState>()(initialOfflineState);

@@ -1,9 +1,9 @@
 /**
- * Notices over the view: the machine cannot keep up (the speed dropped), and errors or refused
- * presses.
+ * Notices over the view: the machine cannot keep up (the speed dropped), errors or refused
+ * presses, and about the last motion opened (a bad link, a replay that differs from the original).
  */
 import { slowdown } from '../state/selectors';
-import { useSession } from './driverContext';
+import { useOffline, useSession } from './driverContext';
 
 export function Notices() {
   // primitives only: the selector's result is compared shallowly
@@ -16,6 +16,7 @@ export function Notices() {
       error: s.error,
     };
   });
+  const notice = useOffline((s) => s.notice);
   return (
     <div className="notices">
       {slow && (
@@ -27,6 +28,15 @@ export function Notices() {
       {error && (
         <p className="notice notice-error" role="alert">
           {error}
+        </p>
+      )}
+      {notice && (
+        <p
+          className={`notice ${notice.tone === 'problem' ? 'notice-error' : 'notice-slow'}`}
+          role="alert"
+          data-testid="motion-notice"
+        >
+          {notice.text}
         </p>
       )}
     </div>

@@ -1,7 +1,8 @@
 /**
  * The offline refinement panel, shown after a dive ends (or a motion is opened): play the
  * recording, undo/redo (Ctrl/Cmd+Z, Shift+Ctrl/Cmd+Z), delete the selected event, resimulate
- * after each edit or on demand, the reason an edit was refused, and the timeline's track.
+ * after each edit or on demand, share a link, the reason an edit was refused, and the track.
+ * In the minimal interface (?minimal=1) only the play button and the track.
  */
 import { useEffect } from 'react';
 import { canRedo, canUndo } from '../state/history';
@@ -9,8 +10,9 @@ import { sameEvents } from '../state/timelineEdits';
 import { useOffline, useRefiner } from './driverContext';
 import { secondsText } from './timelineMath';
 import { TimelineTrack } from './TimelineTrack';
+import { ShareButton } from './ShareButton';
 
-export function Timeline() {
+export function Timeline({ minimal = false }: { minimal?: boolean }) {
   const refiner = useRefiner();
   const s = useOffline((s) => ({
     active: s.active,
@@ -47,47 +49,56 @@ export function Timeline() {
         <button type="button" className="primary" onClick={() => refiner.togglePlay()}>
           {s.playing ? 'Pause recording' : 'Play recording'}
         </button>
-        <button
-          type="button"
-          disabled={!s.undo}
-          aria-keyshortcuts="Control+Z Meta+Z"
-          onClick={() => void refiner.undo()}
-        >
-          Undo
-        </button>
-        <button
-          type="button"
-          disabled={!s.redo}
-          aria-keyshortcuts="Shift+Control+Z Shift+Meta+Z"
-          onClick={() => void refiner.redo()}
-        >
-          Redo
-        </button>
-        <button
-          type="button"
-          disabled={s.selected === null}
-          onClick={() => s.selected !== null && void refiner.remove(s.selected)}
-        >
-          Delete event
-        </button>
-        <label className="switch">
-          <input
-            type="checkbox"
-            checked={s.auto}
-            onChange={(e) => refiner.setAutoResimulate(e.target.checked)}
-          />
-          resimulate after each edit
-        </label>
-        <button type="button" disabled={!s.stale || s.resimulating} onClick={() => void refiner.resimulate()}>
-          Resimulate
-        </button>
-        <span className="timeline-status" aria-live="polite">
-          {s.resimulating
-            ? 'resimulating…'
-            : s.stale
-              ? 'edited: not resimulated yet'
-              : `${secondsText(s.duration)} recorded${s.lastSteps !== null ? ` · last resimulation ${s.lastSteps} steps of 1 ms` : ''}`}
-        </span>
+        {!minimal && (
+          <>
+            <button
+              type="button"
+              disabled={!s.undo}
+              aria-keyshortcuts="Control+Z Meta+Z"
+              onClick={() => void refiner.undo()}
+            >
+              Undo
+            </button>
+            <button
+              type="button"
+              disabled={!s.redo}
+              aria-keyshortcuts="Shift+Control+Z Shift+Meta+Z"
+              onClick={() => void refiner.redo()}
+            >
+              Redo
+            </button>
+            <button
+              type="button"
+              disabled={s.selected === null}
+              onClick={() => s.selected !== null && void refiner.remove(s.selected)}
+            >
+              Delete event
+            </button>
+            <label className="switch">
+              <input
+                type="checkbox"
+                checked={s.auto}
+                onChange={(e) => refiner.setAutoResimulate(e.target.checked)}
+              />
+              resimulate after each edit
+            </label>
+            <button
+              type="button"
+              disabled={!s.stale || s.resimulating}
+              onClick={() => void refiner.resimulate()}
+            >
+              Resimulate
+            </button>
+            <ShareButton />
+            <span className="timeline-status" aria-live="polite">
+              {s.resimulating
+                ? 'resimulating…'
+                : s.stale
+                  ? 'edited: not resimulated yet'
+                  : `${secondsText(s.duration)} recorded${s.lastSteps !== null ? ` · last resimulation ${s.lastSteps} steps of 1 ms` : ''}`}
+            </span>
+          </>
+        )}
       </div>
       {s.refusal && (
         <p className="timeline-refusal" role="alert">

@@ -1,4 +1,7 @@
-/** The online session's driver, the offline refiner and the store hooks, for the components. */
+/**
+ * The online session's driver, the offline refiner, the motion opener and keeper, and the store
+ * hooks, for the components.
+ */
 import { createContext, useContext } from 'react';
 import { useStore } from 'zustand';
 import { useShallow } from 'zustand/react/shallow';
@@ -6,6 +9,8 @@ import { sessionStore, type SessionState } from '../state/sessionStore';
 import { offlineStore, type OfflineState } from '../state/offlineStore';
 import type { OnlineSessionDriver } from './onlineSession';
 import type { OfflineRefiner } from './offlineRefiner';
+import type { MotionOpener } from './motionOpener';
+import type { MotionKeeper } from './motionKeeper';
 
 export const DriverContext = createContext<OnlineSessionDriver | null>(null);
 
@@ -30,3 +35,17 @@ export function useRefiner(): OfflineRefiner {
 /** A value of the offline refinement's state (compared shallowly). */
 export const useOffline = <T>(selector: (s: OfflineState) => T): T =>
   useStore(offlineStore, useShallow(selector));
+
+/** Opening motions from outside and keeping them (links, files, the recent list). */
+export interface MotionServices {
+  readonly opener: MotionOpener;
+  readonly keeper: MotionKeeper;
+}
+
+export const MotionContext = createContext<MotionServices | null>(null);
+
+export function useMotions(): MotionServices {
+  const motions = useContext(MotionContext);
+  if (!motions) throw new Error('no motion services: render inside <MotionContext.Provider>');
+  return motions;
+}

@@ -1,30 +1,47 @@
 /**
  * The app's entry: Animation Palette. Starts the simulation worker, stands the diver on the 10 m
- * platform, sets up the offline refiner, installs the test hook and renders the page.
+ * platform, sets up the offline refiner, opens what the address asks for (a share link, a demo),
+ * installs the test hook and renders the page.
  */
 import { StrictMode } from 'react';
 import { createRoot } from 'react-dom/client';
 import { SimulationClient } from '../worker/client';
 import { sessionStore } from '../state/sessionStore';
 import { App } from './App';
-import { DriverContext, RefinerContext } from './driverContext';
+import { DriverContext, MotionContext, RefinerContext } from './driverContext';
 import { OfflineRefiner } from './offlineRefiner';
 import { offlineStore } from '../state/offlineStore';
 import { OnlineSessionDriver } from './onlineSession';
 import { installTestHook } from './testHook';
+import { addressOptions } from './addressOptions';
+import { MotionOpener } from './motionOpener';
+import { MotionKeeper } from './motionKeeper';
+import { MotionLibrary } from '../motion/library';
 import './styles.css';
 
 const client = SimulationClient.create();
 const driver = new OnlineSessionDriver(client, sessionStore);
 const refiner = new OfflineRefiner(client, driver, offlineStore, sessionStore);
-installTestHook(driver, refiner);
-void driver.restart();
+const keeper = new MotionKeeper(new MotionLibrary(window.localStorage), offlineStore, sessionStore);
+const opener = new MotionOpener(refiner, driver, offlineStore, sessionStore, keeper);
+const motions = { opener, keeper };
+window.addEventListener('pagehide', () => keeper.flush());
+// a link pasted into this tab's address bar
+window.addEventListener('hashchange', () => {
+  const { link } = addressOptions('', location.hash);
+  if (link) void opener.openLink(link);
+});
+installTestHook(driver, refiner, opener);
+const options = addressOptions(location.search, location.hash);
+void driver.restart().then(() => opener.openAddress(options));
 
 createRoot(document.getElementById('root')!).render(
   <StrictMode>
     <DriverContext.Provider value={driver}>
       <RefinerContext.Provider value={refiner}>
-        <App />
+        <MotionContext.Provider value={motions}>
+          <App minimal={options.minimal} />
+        </MotionContext.Provider>
       </RefinerContext.Provider>
     </DriverContext.Provider>
   </StrictMode>,

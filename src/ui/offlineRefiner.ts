@@ -49,11 +49,12 @@ export class OfflineRefiner {
   }
 
   /** Opens a motion on the timeline and simulates it whole. */
-  async open(platform: Platform, events: MotionEventData[]): Promise<boolean> {
+  async open(platform: Platform, events: MotionEventData[], title: string | null = null): Promise<boolean> {
     this.playhead.playing = false;
     this.store.setState({
       active: true,
       platform,
+      title,
       history: historyOf(events),
       selected: null,
       refusal: null,

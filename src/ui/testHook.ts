@@ -11,6 +11,7 @@ import type { SessionState } from '../state/sessionStore';
 import type { OnlineSessionDriver } from './onlineSession';
 import type { OfflineRefiner } from './offlineRefiner';
 import type { OfflineState } from '../state/offlineStore';
+import type { MotionOpener } from './motionOpener';
 
 export interface TestHook {
   readonly driver: OnlineSessionDriver;
@@ -20,6 +21,8 @@ export interface TestHook {
   /** the offline refinement: timeline edits, undo/redo, the playhead */
   readonly refiner: OfflineRefiner;
   offline(): OfflineState;
+  /** opens links, demos and files */
+  readonly opener: MotionOpener;
   stepTo(t: number): Promise<LiveStats | null>;
   /** ms after navigation when the palette could first be pressed */
   readyAt: number | null;
@@ -31,13 +34,18 @@ declare global {
   }
 }
 
-export function installTestHook(driver: OnlineSessionDriver, refiner: OfflineRefiner): TestHook {
+export function installTestHook(
+  driver: OnlineSessionDriver,
+  refiner: OfflineRefiner,
+  opener: MotionOpener,
+): TestHook {
   const hook: TestHook = {
     driver,
     client: driver.client,
     store: driver.store,
     state: () => driver.store.getState(),
     refiner,
+    opener,
     offline: () => refiner.store.getState(),
     async stepTo(t) {
       driver.pause();

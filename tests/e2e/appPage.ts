@@ -1,8 +1,9 @@
 /**
  * The app in a browser page, for the browser tests: open it at a window size, wait for the diver
  * standing ready, press a pad at a point of its [0,1]^2 with the mouse (y up), read the session's
- * state through the test hook (window.__ap, src/ui/testHook.ts), and check a screenshot is a
- * drawn scene rather than a blank canvas.
+ * state through the test hook (window.__ap, src/ui/testHook.ts), wait for the offline recording,
+ * and check a screenshot is a drawn scene rather than a blank canvas. Each new tab starts with
+ * an empty localStorage.
  */
 import { expect } from 'vitest';
 import type { BrowserContext, Page } from 'playwright-core';
@@ -23,6 +24,12 @@ export async function openApp(
 ): Promise<AppPage> {
   const page = await context.newPage();
   const problems = collectProblems(page);
+  // each new tab starts without a saved motion (a reload of the same tab keeps it)
+  await page.addInitScript(() => {
+    if (sessionStorage.getItem('ap-test-tab')) return;
+    localStorage.clear();
+    sessionStorage.setItem('ap-test-tab', '1');
+  });
   await page.setViewportSize({ width, height });
   await page.goto(url);
   await waitForStatus(page, 'ready');
@@ -40,6 +47,18 @@ export async function waitForView(page: Page, timeout = 60_000): Promise<void> {
       document.querySelector<HTMLCanvasElement>('canvas.scene-canvas')?.style.visibility === '',
     null,
     { timeout, polling: 50 },
+  );
+}
+
+/** Waits until the motion on the timeline is resimulated (nothing with the worker, nothing stale). */
+export async function waitForRecording(page: Page, timeout = 60_000): Promise<void> {
+  await page.waitForFunction(
+    () => {
+      const o = window.__ap?.offline();
+      return !!o && o.active && !o.resimulating && o.simulated === o.history.present;
+    },
+    null,
+    { timeout, polling: 20 },
   );
 }
 

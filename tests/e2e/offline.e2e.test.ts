@@ -7,7 +7,7 @@
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { launchChromium, type Browser } from './browser';
-import { openApp, pressPad, sessionState, waitForView } from './appPage';
+import { openApp, pressPad, sessionState, waitForRecording, waitForView } from './appPage';
 import { recordMeasurement, RESULTS_DIR } from './measurements';
 import type { MotionEventData } from '../../src/worker/protocol';
 
@@ -36,11 +36,7 @@ const outcome = (page: Page) =>
     return { entryAngle: r.entryAngle, code: r.code, duration: window.__ap!.offline().duration };
   });
 
-const settled = (page: Page) =>
-  page.waitForFunction(() => {
-    const o = window.__ap!.offline();
-    return !o.resimulating && o.simulated === o.history.present;
-  });
+const settled = waitForRecording;
 
 describe('the offline refinement in a browser', () => {
   it('retime by keyboard, undo, redo, refusals, a pad edit, and scrubbing', async () => {

@@ -1,0 +1,35 @@
+/**
+ * What the page's address asks for: a motion in the hash (a share link, "#m1.…"), a shipped demo
+ * (?demo=NAME, public/motions/diving/NAME.json), and the classroom options ?autoplay=1,
+ * ?speed=0.5 (one of the playback speeds) and ?minimal=1 (the view and the play controls only).
+ */
+import { SPEEDS, type Speed } from '../state/sessionStore';
+
+export interface AddressOptions {
+  /** the hash without '#', when it holds anything */
+  readonly link: string | null;
+  /** a demo's name, letters, digits and dashes only */
+  readonly demo: string | null;
+  readonly autoplay: boolean;
+  readonly speed: Speed | null;
+  readonly minimal: boolean;
+}
+
+const on = (value: string | null) => value === '1' || value === 'true';
+
+export function addressOptions(search: string, hash: string): AddressOptions {
+  const q = new URLSearchParams(search);
+  const demo = q.get('demo');
+  const speed = Number(q.get('speed'));
+  const link = hash.startsWith('#') ? hash.slice(1) : hash;
+  return {
+    link: link.length > 0 ? link : null,
+    demo: demo !== null && /^[a-z0-9-]{1,40}$/i.test(demo) ? demo : null,
+    autoplay: on(q.get('autoplay')),
+    speed: (SPEEDS as readonly number[]).includes(speed) ? (speed as Speed) : null,
+    minimal: on(q.get('minimal')),
+  };
+}
+
+/** The address of a shipped demo motion's file, under the app's base. */
+export const demoUrl = (base: string, name: string): string => `${base}motions/diving/${name}.json`;

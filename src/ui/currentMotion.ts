@@ -1,0 +1,39 @@
+/**
+ * The motion on the timeline as a motion document (version 2): its platform and events, and in
+ * meta the simulator and the trajectory hash of the recording on screen, so whoever opens it can
+ * tell whether their replay is the same dive; and the name of its exported file.
+ */
+import type { MotionDocument } from '../motion/document';
+import type { MotionEventData } from '../worker/protocol';
+import type { Platform } from '../state/sessionStore';
+
+/** what simulates the motions: the app and its physics engine */
+export const SIMULATOR = 'animation-palette 0.1.0 / cannon-es 0.20.0';
+
+export function motionDocument(
+  platform: Platform,
+  events: readonly MotionEventData[],
+  trajectoryHash: string | null,
+  title?: string,
+): MotionDocument {
+  return {
+    version: 2,
+    sport: 'diving',
+    environment: { platform },
+    events: events.map(({ t, action, x, y }) => ({ t, action, x, y })),
+    meta: {
+      ...(title ? { title } : {}),
+      simulator: SIMULATOR,
+      ...(trajectoryHash ? { trajectoryHash } : {}),
+    },
+  };
+}
+
+/** A file name for a motion: its title in lowercase words, else "motion". */
+export const motionFileName = (title: string | undefined): string =>
+  `${
+    (title ?? '')
+      .toLowerCase()
+      .replace(/[^a-z0-9]+/g, '-')
+      .replace(/^-|-$/g, '') || 'motion'
+  }.json`;

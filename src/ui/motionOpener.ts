@@ -1,0 +1,128 @@
+/**
+ * Opens motions from outside: a share link's hash, a shipped demo (?demo=NAME), a motion file
+ * (picked or dropped), a recent motion. Each is validated (the motion module's decoders); a bad one leaves a notice naming
+ * the problem and the current motion untouched. A good one is resimulated on the timeline, and if
+ * its recording's trajectory hash differs from the one stored in it, the user is told. At start,
+ * without a link or demo, the motion saved before the reload comes back.
+ */
+import { parseMotionJson, type MotionDocument } from '../motion/document';
+import { decodeMotionLink } from '../motion/link';
+import { parseMotionFile, type MotionFileLike } from '../motion/file';
+import { messageOf } from '../motion/error';
+import type { MotionNotice, OfflineStore } from '../state/offlineStore';
+import type { SessionStore } from '../state/sessionStore';
+import { demoUrl, type AddressOptions } from './addressOptions';
+import type { OfflineRefiner } from './offlineRefiner';
+import type { OnlineSessionDriver } from './onlineSession';
+import type { MotionKeeper } from './motionKeeper';
+
+export const REPLAY_DIFFERS = 'this replay differs from the original: another engine or browser';
+
+export class MotionOpener {
+  constructor(
+    private readonly refiner: OfflineRefiner,
+    private readonly online: OnlineSessionDriver,
+    private readonly store: OfflineStore,
+    private readonly session: SessionStore,
+    private readonly keeper: MotionKeeper,
+  ) {}
+
+  private tell(notice: MotionNotice | null): void {
+    this.store.setState({ notice });
+  }
+
+  /**
+   * Resimulates `doc` on the timeline; `from` names where it came from, for the notices. The
+   * motion it replaces goes to the recent list first (if that fails, nothing is replaced).
+   */
+  async open(doc: MotionDocument, from: string): Promise<boolean> {
+    if (!this.keeper.keepBeforeOpening(doc)) return false;
+    const opened = await this.refiner.open(doc.environment.platform, [...doc.events], doc.meta.title ?? null);
+    if (!opened) {
+      this.tell({
+        tone: 'problem',
+        text: `${from} cannot be replayed: ${this.store.getState().refusal ?? ''}`,
+      });
+      return false;
+    }
+    const stored = doc.meta.trajectoryHash;
+    const replayed = this.session.getState().report?.trajectoryHash;
+    this.tell(
+      stored && replayed && stored !== replayed ? { tone: 'info', text: `${from}: ${REPLAY_DIFFERS}` } : null,
+    );
+    return true;
+  }
+
+  /** A share link's hash (without '#'); a malformed one only leaves its message. */
+  openLink(link: string): Promise<boolean> {
+    return this.openFound(linkMotion(link));
+  }
+
+  /** A shipped demo, public/motions/diving/NAME.json. */
+  async openDemo(name: string): Promise<boolean> {
+    return this.openFound(await demoMotion(name));
+  }
+
+  /** A motion file (picked or dropped); its size is checked before it is read. */
+  async openFile(file: MotionFileLike & { readonly name: string }): Promise<boolean> {
+    return this.openFound(await fileMotion(file));
+  }
+
+  private async openFound(found: Found): Promise<boolean> {
+    if ('problem' in found) {
+      this.tell({ tone: 'problem', text: found.problem });
+      return false;
+    }
+    return this.open(found.doc, found.from);
+  }
+
+  /**
+   * What the address asks for at start: a link or demo, else (or if it cannot be opened) the
+   * motion saved before the reload; the speed; autoplay.
+   */
+  async openAddress(options: AddressOptions): Promise<void> {
+    if (options.speed !== null) this.online.setSpeed(options.speed);
+    const saved = this.keeper.restore();
+    const found = options.link
+      ? linkMotion(options.link)
+      : options.demo
+        ? await demoMotion(options.demo)
+        : null;
+    let opened = false;
+    if (found && 'doc' in found) opened = await this.open(found.doc, found.from);
+    else {
+      if (saved) await this.open(saved, 'The saved motion');
+      if (found) this.tell({ tone: 'problem', text: found.problem });
+    }
+    if (opened && options.autoplay) this.refiner.togglePlay();
+  }
+}
+
+/** A motion found at an address, or why it cannot be read. */
+type Found = { doc: MotionDocument; from: string } | { problem: string };
+
+function linkMotion(link: string): Found {
+  try {
+    return { doc: decodeMotionLink(link), from: 'The shared motion' };
+  } catch (err) {
+    return { problem: `This link cannot be opened: ${messageOf(err)}` };
+  }
+}
+
+async function demoMotion(name: string): Promise<Found> {
+  try {
+    const response = await fetch(demoUrl(import.meta.env.BASE_URL, name));
+    if (!response.ok) throw new Error(`there is no demo "${name}"`);
+    return { doc: parseMotionJson(await response.text()), from: `The demo "${name}"` };
+  } catch (err) {
+    return { problem: `The demo "${name}" cannot be opened: ${messageOf(err)}` };
+  }
+}
+
+async function fileMotion(file: MotionFileLike & { readonly name: string }): Promise<Found> {
+  try {
+    return { doc: await parseMotionFile(file), from: `The file "${file.name}"` };
+  } catch (err) {
+    return { problem: `The file "${file.name}" cannot be opened: ${messageOf(err)}` };
+  }
+}

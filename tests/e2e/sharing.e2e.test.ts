@@ -1,0 +1,147 @@
+/**
+ * Sharing and keeping motions in headless Chromium: a demo link opens a shipped dive; its share
+ * link, opened in a fresh tab, replays the same dive (same trajectory hash); a link whose stored
+ * hash differs says so; a malformed link shows its message and leaves the saved motion, still
+ * there after a reload; the classroom options; a motion file imported by the picker, and a bad one.
+ */
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import type { Page } from 'playwright-core';
+import { launchChromium, type Browser } from './browser';
+import { openApp, waitForRecording } from './appPage';
+import { recordMeasurement } from './measurements';
+import { encodeMotionLink } from '../../src/motion/link';
+import { serializeMotion, type MotionDocument } from '../../src/motion/document';
+
+const url = inject('appUrl');
+let browser: Browser;
+
+beforeAll(async () => {
+  browser = await launchChromium();
+});
+afterAll(async () => {
+  await browser?.close();
+});
+
+const replay = (page: Page) =>
+  page.evaluate(() => ({
+    events: window.__ap!.offline().history.present,
+    hash: window.__ap!.state().report?.trajectoryHash,
+  }));
+const notice = (page: Page) => page.getByTestId('motion-notice');
+
+describe('sharing and keeping motions in a browser', () => {
+  it('a share link opened in a fresh tab replays the same dive; a malformed link changes nothing', async () => {
+    const a = await openApp(browser.context, `${url}?demo=105b-5m`, 1280, 800);
+    await waitForRecording(a.page);
+    const original = await replay(a.page);
+    expect(original.events).toHaveLength(5);
+    expect(original.hash).toMatch(/^[0-9a-f]{64}$/);
+    await a.page.getByRole('button', { name: 'Share' }).click();
+    const link = await a.page.getByRole('textbox', { name: 'share link' }).inputValue();
+    expect(link).toContain('#m1.');
+    expect(link.length).toBeLessThan(1000);
+    recordMeasurement('shareLinkCharacters', link.length);
+    expect(a.problems).toEqual([]);
+    await a.page.close();
+
+    // a fresh tab: the same dive, bit for bit, and nothing to say about it
+    const b = await openApp(browser.context, link, 1280, 800);
+    await waitForRecording(b.page);
+    expect(await replay(b.page)).toEqual(original);
+    expect(await notice(b.page).count()).toBe(0);
+
+    // a malformed link: its message, and the motion saved in this tab is still there, also after a reload
+    await b.page.waitForTimeout(600); // the autosave
+    await b.page.goto(`${url}?again=1#m1.not*a*motion`);
+    await expect.poll(() => notice(b.page).textContent()).toMatch(/^This link cannot be opened: .+/);
+    await waitForRecording(b.page);
+    expect((await replay(b.page)).events).toEqual(original.events);
+    await b.page.goto(url);
+    await waitForRecording(b.page);
+    expect(await replay(b.page)).toEqual(original);
+    expect(b.problems).toEqual([]);
+    await b.page.close();
+  });
+
+  it('says so when the replay differs from the recorded trajectory', async () => {
+    const doc: MotionDocument = {
+      version: 2,
+      sport: 'diving',
+      environment: { platform: 10 },
+      events: [
+        { t: 0, action: 'stand-forward', x: 0.5, y: 0 },
+        { t: 0.5, action: 'crouch-arms-up', x: 0.9, y: 0.2 },
+        { t: 0.9, action: 'takeoff-forward', x: 0.4, y: 0.9 },
+      ],
+      meta: { trajectoryHash: '0'.repeat(64) },
+    };
+    const { page, problems } = await openApp(browser.context, `${url}#${encodeMotionLink(doc)}`, 1280, 800);
+    await waitForRecording(page);
+    await expect
+      .poll(() => notice(page).textContent())
+      .toContain('this replay differs from the original: another engine or browser');
+    expect(problems).toEqual([]);
+    await page.close();
+  });
+
+  it('autoplay, speed and the minimal interface; a motion file imported, and a bad one refused', async () => {
+    const { page, problems } = await openApp(
+      browser.context,
+      `${url}?demo=105b-5m&autoplay=1&speed=0.5&minimal=1`,
+      1280,
+      800,
+    );
+    await waitForRecording(page);
+    expect(await page.evaluate(() => window.__ap!.state().speed)).toBe(0.5);
+    expect(await page.evaluate(() => window.__ap!.refiner.playhead.playing)).toBe(true);
+    expect(await page.getByRole('region', { name: 'palette' }).count()).toBe(0);
+    expect(await page.getByRole('button', { name: 'Undo' }).count()).toBe(0);
+    await page.close();
+
+    const full = await openApp(browser.context, url, 1280, 800);
+    const picker = full.page.getByLabel('motion file to import');
+    const motion: MotionDocument = {
+      version: 2,
+      sport: 'diving',
+      environment: { platform: 5 },
+      events: [
+        { t: 0, action: 'stand-backward', x: 0.5, y: 0.5 },
+        { t: 0.4, action: 'crouch-arms-up', x: 0.5, y: 0.3 },
+      ],
+      meta: { title: 'Imported' },
+    };
+    await picker.setInputFiles({
+      name: 'imported.json',
+      mimeType: 'application/json',
+      buffer: Buffer.from(serializeMotion(motion)),
+    });
+    await waitForRecording(full.page);
+    expect((await replay(full.page)).events).toEqual(motion.events);
+    await picker.setInputFiles({
+      name: 'bad.json',
+      mimeType: 'application/json',
+      buffer: Buffer.from('{"version": 2,'),
+    });
+    await expect
+      .poll(() => notice(full.page).textContent())
+      .toMatch(/^The file "bad.json" cannot be opened: not JSON/);
+    expect((await replay(full.page)).events).toEqual(motion.events);
+    // a second import: the first goes to the recent list, and reopens from there
+    const second = { ...motion, meta: { title: 'Second' }, events: [{ ...motion.events[0], x: 0.2 }] };
+    await picker.setInputFiles({
+      name: 'second.json',
+      mimeType: 'application/json',
+      buffer: Buffer.from(serializeMotion(second)),
+    });
+    await expect.poll(() => full.page.getByText('Recent (1)').count()).toBe(1);
+    await waitForRecording(full.page);
+    expect((await replay(full.page)).events).toEqual(second.events);
+    await full.page.getByText('Recent (1)').click();
+    await full.page.getByRole('button', { name: /^Imported/ }).click();
+    await expect.poll(async () => (await replay(full.page)).events).toEqual(motion.events);
+    await waitForRecording(full.page);
+    expect(problems).toEqual([]);
+    expect(full.problems).toEqual([]);
+    await full.page.close();
+  });
+});

@@ -1,0 +1,55 @@
+/** The page address's options, the motion document of the timeline, and export file names. */
+import { describe, expect, it } from 'vitest';
+import { addressOptions, demoUrl } from '../../src/ui/addressOptions';
+import { motionDocument, motionFileName, SIMULATOR } from '../../src/ui/currentMotion';
+import { parseMotion } from '../../src/motion/document';
+
+describe('address options', () => {
+  it('reads a link, a demo and the classroom options', () => {
+    expect(addressOptions('?demo=105b-5m&autoplay=1&speed=0.5&minimal=1', '#m1.abc')).toEqual({
+      link: 'm1.abc',
+      demo: '105b-5m',
+      autoplay: true,
+      speed: 0.5,
+      minimal: true,
+    });
+    expect(addressOptions('', '')).toEqual({
+      link: null,
+      demo: null,
+      autoplay: false,
+      speed: null,
+      minimal: false,
+    });
+  });
+
+  it('ignores speeds that are not playback speeds and demo names that are not plain names', () => {
+    expect(addressOptions('?speed=3', '').speed).toBeNull();
+    expect(addressOptions('?speed=0.1', '').speed).toBe(0.1);
+    expect(addressOptions('?demo=../secret', '').demo).toBeNull();
+    expect(demoUrl('/', '107c')).toBe('/motions/diving/107c.json');
+  });
+});
+
+describe('the motion document of the timeline', () => {
+  it('is a valid version 2 document with the simulator and the trajectory hash', () => {
+    const doc = motionDocument(
+      5,
+      [{ t: 0, action: 'stand-forward', x: 0.5, y: 0 }],
+      'ab'.repeat(32),
+      'A dive',
+    );
+    expect(parseMotion(doc)).toEqual(doc);
+    expect(doc.meta).toEqual({ title: 'A dive', simulator: SIMULATOR, trajectoryHash: 'ab'.repeat(32) });
+    expect(motionDocument(10, doc.events, null).meta).toEqual({ simulator: SIMULATOR });
+  });
+});
+
+describe('export file names', () => {
+  it('come from the title', () => {
+    expect(motionFileName('105B forward 2½ somersaults pike, 5 m')).toBe(
+      '105b-forward-2-somersaults-pike-5-m.json',
+    );
+    expect(motionFileName(undefined)).toBe('motion.json');
+    expect(motionFileName('***')).toBe('motion.json');
+  });
+});
