@@ -24,6 +24,7 @@ const driver = new OnlineSessionDriver(client, sessionStore);
 const refiner = new OfflineRefiner(client, driver, offlineStore, sessionStore);
 const keeper = new MotionKeeper(new MotionLibrary(window.localStorage), offlineStore, sessionStore);
 const opener = new MotionOpener(refiner, driver, offlineStore, sessionStore, keeper);
+opener.followOnlineDives();
 const motions = { opener, keeper };
 window.addEventListener('pagehide', () => keeper.flush());
 // a link pasted into this tab's address bar

@@ -15,6 +15,7 @@ import { demoUrl, type AddressOptions } from './addressOptions';
 import type { OfflineRefiner } from './offlineRefiner';
 import type { OnlineSessionDriver } from './onlineSession';
 import type { MotionKeeper } from './motionKeeper';
+import { motionDocument } from './currentMotion';
 
 export const REPLAY_DIFFERS = 'this replay differs from the original: another engine or browser';
 
@@ -51,6 +52,21 @@ export class MotionOpener {
       stored && replayed && stored !== replayed ? { tone: 'info', text: `${from}: ${REPLAY_DIFFERS}` } : null,
     );
     return true;
+  }
+
+  /**
+   * Every online dive, once finished, goes on the timeline (resimulated offline: the same hash as
+   * the recording, or the user is told); a restart goes back to the online mode. Returns the
+   * unsubscribe.
+   */
+  followOnlineDives(): () => void {
+    return this.session.subscribe((next, prev) => {
+      if (next.status === prev.status) return;
+      if (next.status === 'finished') {
+        const doc = motionDocument(next.platform, next.events, next.report?.trajectoryHash ?? null);
+        void this.open(doc, 'The dive replayed offline');
+      } else if (next.status === 'loading') this.refiner.close();
+    });
   }
 
   /** A share link's hash (without '#'); a malformed one only leaves its message. */

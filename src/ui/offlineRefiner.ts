@@ -27,22 +27,13 @@ export class OfflineRefiner {
   private cursorShownAt = 0;
   /** bumped on every new recording, so the view draws again */
   revision = 0;
-  private readonly offs: (() => void)[] = [];
 
   constructor(
     readonly client: SimulationClient,
     readonly online: OnlineSessionDriver,
     readonly store: OfflineStore,
     readonly session: SessionStore,
-  ) {
-    this.offs.push(
-      session.subscribe((next, prev) => {
-        if (next.status === prev.status) return;
-        if (next.status === 'finished') void this.open(next.platform, next.events);
-        else if (next.status === 'loading') this.close();
-      }),
-    );
-  }
+  ) {}
 
   private get state() {
     return this.store.getState();
@@ -199,9 +190,5 @@ export class OfflineRefiner {
       this.store.setState({ cursor: t, playing: this.playhead.playing });
     }
     return t;
-  }
-
-  dispose(): void {
-    for (const off of this.offs) off();
   }
 }

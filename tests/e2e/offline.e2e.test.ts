@@ -2,8 +2,10 @@
  * The offline refinement in headless Chromium: a shipped dive opened on the timeline, an event
  * moved by keyboard changes the outcome (resimulated in the worker), undo and redo bring each
  * outcome back exactly, a refused deletion changes nothing, a pad press moves the selected event's
- * point, and the cursor slider scrubs the recording (the view shows the frame at the cursor).
+ * point, the cursor slider scrubs the recording (the view shows the frame at the cursor), a
+ * marker dragged with the mouse retimes its event, and the motion downloads as a .json file.
  */
+import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { launchChromium, type Browser } from './browser';
@@ -130,6 +132,35 @@ describe('the offline refinement in a browser', () => {
     expect(t - cursor).toBeLessThan(0.25);
     await page.screenshot({ path: `${RESULTS_DIR}/timeline.png` });
     expect((await sessionState(page)).report).not.toBeNull();
+    expect(problems).toEqual([]);
+    await page.close();
+  });
+
+  it('a marker dragged with the mouse retimes its event; the motion exported as a file', async () => {
+    const { page, problems } = await openApp(browser.context, url, 1280, 800);
+    await page.evaluate((events) => window.__ap!.refiner.open(5, events), DIVE_105B);
+    await settled(page);
+    const original = await outcome(page);
+    const marker = page.getByRole('button', { name: 'straight extend at 2.216 s' });
+    const box = (await marker.boundingBox())!;
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await page.mouse.down();
+    await page.mouse.move(box.x + box.width / 2 - 60, box.y + box.height / 2, { steps: 6 });
+    await page.mouse.up();
+    await settled(page);
+    const t = await page.evaluate(() => window.__ap!.offline().history.present[4].t);
+    expect(t).toBeLessThan(2.2);
+    expect(t).toBeGreaterThan(0.923);
+    expect((await outcome(page)).entryAngle).not.toBe(original.entryAngle);
+
+    const [download] = await Promise.all([
+      page.waitForEvent('download'),
+      page.getByRole('button', { name: 'Export' }).click(),
+    ]);
+    const path = await download.path();
+    const doc = JSON.parse(readFileSync(path, 'utf8')) as { version: number; events: MotionEventData[] };
+    expect(doc.version).toBe(2);
+    expect(doc.events[4].t).toBe(t);
     expect(problems).toEqual([]);
     await page.close();
   });

@@ -12,6 +12,7 @@ import {
   pad,
   pressPad,
   sessionState,
+  waitForRecording,
   waitForStatus,
   waitForView,
 } from './appPage';
@@ -117,6 +118,10 @@ describe('the online mode in a browser', () => {
     const timeline = page.getByRole('region', { name: 'timeline' });
     await timeline.waitFor();
     await expect.poll(() => timeline.locator('.timeline-marker').count()).toBe(4);
+    // the offline replay of the online recording is the same trajectory, bit for bit
+    await waitForRecording(page);
+    expect((await sessionState(page)).report?.trajectoryHash).toBe(s.report?.trajectoryHash);
+    expect(await page.getByTestId('motion-notice').count()).toBe(0);
     await page.waitForTimeout(300);
     await page.screenshot({ path: `${RESULTS_DIR}/result-card.png` });
     recordMeasurement('pressedDive', { code, name: s.report?.name, entryAngle: s.report?.entryAngle });
