@@ -2,7 +2,8 @@
  * Sharing and keeping motions in headless Chromium: a demo link opens a shipped dive; its share
  * link, opened in a fresh tab, replays the same dive (same trajectory hash); a link whose stored
  * hash differs says so; a malformed link shows its message and leaves the saved motion, still
- * there after a reload; the classroom options; a motion file imported by the picker, and a bad one.
+ * there after a reload; the classroom options; motion files imported by the picker and by a drop,
+ * and a bad one; the trajectory hash of the same motion simulated in Node is measured.
  */
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
@@ -11,6 +12,7 @@ import { openApp, waitForRecording } from './appPage';
 import { recordMeasurement } from './measurements';
 import { encodeMotionLink } from '../../src/motion/link';
 import { serializeMotion, type MotionDocument } from '../../src/motion/document';
+import { OfflineMotion } from '../../src/worker/offline';
 
 const url = inject('appUrl');
 let browser: Browser;
@@ -36,6 +38,14 @@ describe('sharing and keeping motions in a browser', () => {
     const original = await replay(a.page);
     expect(original.events).toHaveLength(5);
     expect(original.hash).toMatch(/^[0-9a-f]{64}$/);
+    // the same document simulated in Node: measured, not yet equal (Node's and Chromium's engines
+    // round some floating-point operations differently; see the report)
+    const nodeHash = new OfflineMotion(5, original.events).report().trajectoryHash;
+    recordMeasurement('trajectoryHash105B', {
+      browser: original.hash,
+      node: nodeHash,
+      same: nodeHash === original.hash,
+    });
     await a.page.getByRole('button', { name: 'Share' }).click();
     const link = await a.page.getByRole('textbox', { name: 'share link' }).inputValue();
     expect(link).toContain('#m1.');
@@ -126,6 +136,22 @@ describe('sharing and keeping motions in a browser', () => {
       .poll(() => notice(full.page).textContent())
       .toMatch(/^The file "bad.json" cannot be opened: not JSON/);
     expect((await replay(full.page)).events).toEqual(motion.events);
+    // a file dropped on the page
+    const dropped = { ...motion, meta: { title: 'Dropped' }, events: [{ ...motion.events[0], y: 0.9 }] };
+    const transfer = await full.page.evaluateHandle((text) => {
+      const dt = new DataTransfer();
+      dt.items.add(new File([text], 'dropped.json', { type: 'application/json' }));
+      return dt;
+    }, serializeMotion(dropped));
+    await full.page.dispatchEvent('.stage', 'drop', { dataTransfer: transfer });
+    await expect.poll(async () => (await replay(full.page)).events).toEqual(dropped.events);
+    await waitForRecording(full.page);
+    await picker.setInputFiles({
+      name: 'imported.json',
+      mimeType: 'application/json',
+      buffer: Buffer.from(serializeMotion(motion)),
+    });
+    await waitForRecording(full.page);
     // a second import: the first goes to the recent list, and reopens from there
     const second = { ...motion, meta: { title: 'Second' }, events: [{ ...motion.events[0], x: 0.2 }] };
     await picker.setInputFiles({
@@ -133,10 +159,10 @@ describe('sharing and keeping motions in a browser', () => {
       mimeType: 'application/json',
       buffer: Buffer.from(serializeMotion(second)),
     });
-    await expect.poll(() => full.page.getByText('Recent (1)').count()).toBe(1);
+    await expect.poll(() => full.page.getByText('Recent (2)').count()).toBe(1);
     await waitForRecording(full.page);
     expect((await replay(full.page)).events).toEqual(second.events);
-    await full.page.getByText('Recent (1)').click();
+    await full.page.getByText('Recent (2)').click();
     await full.page.getByRole('button', { name: /^Imported/ }).click();
     await expect.poll(async () => (await replay(full.page)).events).toEqual(motion.events);
     await waitForRecording(full.page);
