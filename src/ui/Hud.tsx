@@ -1,12 +1,21 @@
-/** The HUD over the 3D view: time, COM height, somersaults and twists so far, the current action. */
-import { useSession } from './driverContext';
-import { hudLines } from './hudText';
+/**
+ * The HUD over the 3D view: time, COM height, somersaults and twists so far, the current action;
+ * while a recording is replayed offline, the time at the cursor and the action in force there.
+ */
+import { useOffline, useSession } from './driverContext';
+import { hudLines, replayHudLines } from './hudText';
 
 export function Hud() {
   const { stats, standing } = useSession((s) => ({ stats: s.stats, standing: s.status === 'ready' }));
+  const { offline, cursor, events } = useOffline((s) => ({
+    offline: s.active,
+    cursor: s.cursor,
+    events: s.history.present,
+  }));
+  const lines = offline ? replayHudLines(cursor, events) : hudLines(stats, standing);
   return (
     <dl className="hud" aria-label="live numbers">
-      {hudLines(stats, standing).map((l) => (
+      {lines.map((l) => (
         <div key={l.label} className="hud-line" data-hud={l.label}>
           <dt>{l.label}</dt>
           <dd>{l.value}</dd>

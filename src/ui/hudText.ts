@@ -1,6 +1,7 @@
 /** The HUD's numbers in words: time, centre-of-mass height, rotation in half turns and degrees. */
 import { DIVING_ACTION_BY_ID } from '../sports/diving/actions';
 import type { LiveStats } from '../worker/protocol';
+import type { DivingActionId } from '../sports/diving/actionIds';
 
 export interface HudLine {
   readonly label: string;
@@ -38,5 +39,23 @@ export function hudLines(stats: LiveStats | null, standing: boolean): HudLine[] 
     { label: 'twists', value: rotationText(s.twistDegrees, 'anticlockwise', 'clockwise') },
     { label: 'action', value: (s.action && DIVING_ACTION_BY_ID.get(s.action)?.label) ?? '–' },
     { label: 'phase', value: PHASES[standing ? 'platform' : s.phase] },
+  ];
+}
+
+/**
+ * The HUD's lines while replaying a recording offline: the time at the cursor and the action in
+ * force there (the last event at or before it); the live numbers are the online mode's.
+ */
+export function replayHudLines(
+  cursor: number,
+  events: readonly { t: number; action: DivingActionId }[],
+): HudLine[] {
+  let action: DivingActionId | null = null;
+  for (const e of events) if (e.t <= cursor + 1e-9) action = e.action;
+  const label = action === null ? '–' : (DIVING_ACTION_BY_ID.get(action)?.label ?? action);
+  return [
+    { label: 'time', value: `${cursor.toFixed(2)} s` },
+    { label: 'action', value: label },
+    { label: 'phase', value: 'replaying the recording' },
   ];
 }

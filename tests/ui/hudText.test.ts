@@ -1,6 +1,6 @@
 /** The HUD's words: rotation in half turns and degrees, the phase, the current action. */
 import { describe, expect, it } from 'vitest';
-import { hudLines, rotationText } from '../../src/ui/hudText';
+import { hudLines, replayHudLines, rotationText } from '../../src/ui/hudText';
 
 describe('the HUD', () => {
   it('says rotation in half turns and degrees, with its direction', () => {
@@ -31,5 +31,20 @@ describe('the HUD', () => {
     });
     // before the clock starts the diver stands on the platform
     expect(hudLines(null, true).find((l) => l.label === 'phase')?.value).toBe('on the platform');
+  });
+});
+
+describe('the replay HUD', () => {
+  it('shows the cursor time and the action in force there', () => {
+    const events = [
+      { t: 0, action: 'stand-forward' as const },
+      { t: 0.5, action: 'tuck' as const },
+    ];
+    expect(replayHudLines(0.4, events).map((l) => l.value)).toEqual([
+      '0.40 s',
+      'stand forward',
+      'replaying the recording',
+    ]);
+    expect(replayHudLines(0.5, events)[1].value).toBe('tuck');
   });
 });
