@@ -1,7 +1,7 @@
 /**
  * The edits of a dive's events on the timeline, as pure functions: retime an event (kept between
  * its neighbours, the first stand fixed at t = 0, times on whole milliseconds), move its point on
- * the pad, delete it. Each returns the new events, or the reason the edit is refused (the action
+ * the pad, insert an action at a time, delete an event. Each returns the new events, or the reason the edit is refused (the action
  * table's sequenceProblem), so a refused edit changes nothing.
  */
 import { sequenceProblem } from '../sports/diving/actions';
@@ -41,6 +41,22 @@ export function retimed(events: readonly MotionEventData[], i: number, t: number
 export function repointed(events: readonly MotionEventData[], i: number, p: PadPoint): EditResult {
   if (!events[i]) return { refused: `there is no event ${i + 1}` };
   return checked(events.map((e, k) => (k === i ? { ...e, x: p.x, y: p.y } : e)));
+}
+
+/** A new event of `action` at time t (whole ms, after the first stand), at `p` on its pad. */
+export function inserted(
+  events: readonly MotionEventData[],
+  t: number,
+  action: MotionEventData['action'],
+  p: PadPoint,
+): EditResult {
+  const at = ms(t);
+  if (!(at > 0)) return { refused: 'move the cursor past the first stand to insert an action' };
+  const found = events.findIndex((e) => e.t > at);
+  const i = found < 0 ? events.length : found;
+  const next = [...events.slice(0, i), { t: at, action, x: p.x, y: p.y }, ...events.slice(i)];
+  next[i] = { ...next[i], t: clampedTime(next, i, at) };
+  return checked(next);
 }
 
 export function removed(events: readonly MotionEventData[], i: number): EditResult {

@@ -11,7 +11,8 @@ import { FRAME_BODY_STRIDE } from '../worker/protocol';
 import type { OfflineStore } from '../state/offlineStore';
 import type { PadPoint, Platform, SessionStore } from '../state/sessionStore';
 import { canRedo, canUndo, dropped, historyOf, recorded, redone, undone } from '../state/history';
-import { removed, repointed, retimed, sameEvents, type EditResult } from '../state/timelineEdits';
+import { inserted, removed, repointed, retimed, sameEvents, type EditResult } from '../state/timelineEdits';
+import type { DivingActionId } from '../sports/diving/actionIds';
 import { EntryWatch } from './entryWatch';
 import type { OnlineSessionDriver } from './onlineSession';
 import { Playhead } from './playhead';
@@ -139,6 +140,15 @@ export class OfflineRefiner {
   /** Moves the selected event (if it is of `action`) to `point` on its pad. */
   repoint(i: number, point: PadPoint): Promise<boolean> {
     return this.apply(repointed(this.state.history.present, i, point));
+  }
+
+  /** Inserts `action` at the playhead's time, at `point` on its pad; the new event is selected. */
+  insert(action: DivingActionId, point: PadPoint): Promise<boolean> {
+    const before = this.state.history.present;
+    const result = inserted(before, this.playhead.time, action, point);
+    // the one event not in the list before is the new one
+    const at = 'events' in result ? result.events.findIndex((e) => !before.includes(e)) : -1;
+    return this.apply(result, at >= 0 ? at : null);
   }
 
   remove(i: number): Promise<boolean> {

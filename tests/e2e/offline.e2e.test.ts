@@ -3,7 +3,8 @@
  * moved by keyboard changes the outcome (resimulated in the worker), undo and redo bring each
  * outcome back exactly, a refused deletion changes nothing, a pad press moves the selected event's
  * point, the cursor slider scrubs the recording (the view shows the frame at the cursor), a
- * marker dragged with the mouse retimes its event, and the motion downloads as a .json file.
+ * marker dragged with the mouse retimes its event, the motion downloads as a .json file, and a
+ * pad press inserts its action at the cursor.
  */
 import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
@@ -136,7 +137,7 @@ describe('the offline refinement in a browser', () => {
     await page.close();
   });
 
-  it('a marker dragged with the mouse retimes its event; the motion exported as a file', async () => {
+  it('a marker dragged with the mouse retimes its event; the motion exported as a file; an insert', async () => {
     const { page, problems } = await openApp(browser.context, url, 1280, 800);
     await page.evaluate((events) => window.__ap!.refiner.open(5, events), DIVE_105B);
     await settled(page);
@@ -161,6 +162,22 @@ describe('the offline refinement in a browser', () => {
     const doc = JSON.parse(readFileSync(path, 'utf8')) as { version: number; events: MotionEventData[] };
     expect(doc.version).toBe(2);
     expect(doc.events[4].t).toBe(t);
+
+    // a pad pressed with no event of its action selected inserts that action at the cursor
+    await page.evaluate(() => window.__ap!.refiner.seek(1.2));
+    await pressPad(page, 'tuck', 0.5, 0.3);
+    await settled(page);
+    const events = await page.evaluate(() => window.__ap!.offline().history.present);
+    expect(events.map((e) => e.action)).toEqual([
+      'stand-forward',
+      'crouch-arms-up',
+      'takeoff-forward',
+      'pike',
+      'tuck',
+      'straight-extend',
+    ]);
+    expect(events[4].t).toBe(1.2);
+    expect(await page.evaluate(() => window.__ap!.offline().selected)).toBe(4);
     expect(problems).toEqual([]);
     await page.close();
   });

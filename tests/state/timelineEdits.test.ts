@@ -1,6 +1,13 @@
 /** Timeline edits: retiming keeps the order and whole ms, the first stand stays at 0, refusals change nothing. */
 import { describe, expect, it } from 'vitest';
-import { clampedTime, removed, repointed, retimed, sameEvents } from '../../src/state/timelineEdits';
+import {
+  clampedTime,
+  inserted,
+  removed,
+  repointed,
+  retimed,
+  sameEvents,
+} from '../../src/state/timelineEdits';
 import type { MotionEventData } from '../../src/worker/protocol';
 
 const dive: MotionEventData[] = [
@@ -47,5 +54,26 @@ describe('timeline edits', () => {
     expect(sameEvents(dive, dive.slice(1))).toBe(false);
     const r = retimed(dive, 1, 0.41);
     expect('events' in r && sameEvents(dive, r.events)).toBe(false);
+  });
+});
+
+describe('inserting an action', () => {
+  it('puts it in time order at whole ms, kept off its neighbours, or refuses it with the reason', () => {
+    const r = inserted(dive, 1.6004, 'straight-extend', { x: 0.2, y: 0.1 });
+    expect('events' in r && r.events.map((e) => e.action)).toEqual([
+      'stand-forward',
+      'crouch-arms-up',
+      'takeoff-forward',
+      'tuck',
+      'straight-extend',
+    ]);
+    expect('events' in r && r.events[4]).toEqual({ t: 1.6, action: 'straight-extend', x: 0.2, y: 0.1 });
+    const same = inserted(dive, 1.3, 'straight-extend', { x: 0, y: 0 });
+    expect('events' in same && same.events[4].t).toBe(1.301);
+    expect(inserted(dive, 0, 'tuck', { x: 0, y: 0 })).toEqual({
+      refused: 'move the cursor past the first stand to insert an action',
+    });
+    const early = inserted(dive, 0.2, 'tuck', { x: 0, y: 0 });
+    expect('refused' in early && early.refused).toMatch(/^event 2: /);
   });
 });
