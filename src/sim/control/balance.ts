@@ -45,6 +45,8 @@ export class BalanceController {
   private readonly ankles: Dof[];
   private readonly hips: Dof[];
   private readonly feet: Character['links'][number][];
+  /** each dof's index in the pose controller's arrays, looked up once, not every step */
+  private readonly dofIndex: ReadonlyMap<Dof, number>;
   private readonly com = new Vec3();
   private readonly comVel = new Vec3();
   private readonly forward = new Vec3();
@@ -60,6 +62,7 @@ export class BalanceController {
     const dof = (n: string) => character.dofByName.get(n) ?? fail(n);
     this.ankles = names.anklesPitch.map(dof);
     this.hips = names.hipsRoll.map(dof);
+    this.dofIndex = new Map(character.dofs.map((d, i) => [d, i]));
     this.feet = names.feet.map((n) => character.linkByName.get(n) ?? fail(n));
   }
 
@@ -106,7 +109,7 @@ export class BalanceController {
       const gravity = (this.character.totalMass * GRAVITY * state.along) / kp;
       const error = state.lean - targetLean + LEAN_DAMPING * state.leanRate + gravity;
       for (const ankle of this.ankles) {
-        const i = this.character.dofs.indexOf(ankle);
+        const i = this.dofIndex.get(ankle)!;
         ankle.joint.measure();
         const current = ankle.sign * ankle.joint.angles[ankle.index];
         offsets[i] = current + error - this.pose.target(i, time);
@@ -115,8 +118,8 @@ export class BalanceController {
     if (strategy !== null) {
       const push = LATERAL_STIFFNESS * state.lateral + LATERAL_DAMPING * state.lateralSpeed;
       const [l, r] = this.hips;
-      offsets[this.character.dofs.indexOf(l)] += push;
-      offsets[this.character.dofs.indexOf(r)] -= push;
+      offsets[this.dofIndex.get(l)!] += push;
+      offsets[this.dofIndex.get(r)!] -= push;
     }
   }
 }
