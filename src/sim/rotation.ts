@@ -3,6 +3,7 @@
  * the logarithm (rotation vector). Allocation-free where they run every step.
  */
 import { Quaternion, Vec3 } from 'cannon-es';
+import { atan2, cos, sin } from './detmath';
 
 export type Axis = 'x' | 'y' | 'z';
 export type Vec3Tuple = readonly [number, number, number];
@@ -21,8 +22,8 @@ export const NEXT: Readonly<Record<Axis, readonly [Axis, Axis]>> = {
 };
 
 export function setAxisRotation(q: Quaternion, axis: Axis, angle: number): Quaternion {
-  const s = Math.sin(angle / 2);
-  q.set(axis === 'x' ? s : 0, axis === 'y' ? s : 0, axis === 'z' ? s : 0, Math.cos(angle / 2));
+  const s = sin(angle / 2);
+  q.set(axis === 'x' ? s : 0, axis === 'y' ? s : 0, axis === 'z' ? s : 0, cos(angle / 2));
   return q;
 }
 
@@ -48,7 +49,7 @@ export function logRotation(q: Quaternion, out: Vec3): Vec3 {
     w = -w;
   }
   const s = Math.sqrt(x * x + y * y + z * z);
-  const k = s < 1e-9 ? 2 : (2 * Math.atan2(s, w)) / s;
+  const k = s < 1e-9 ? 2 : (2 * atan2(s, w)) / s;
   out.set(x * k, y * k, z * k);
   return out;
 }

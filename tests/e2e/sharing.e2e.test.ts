@@ -3,7 +3,7 @@
  * link, opened in a fresh tab, replays the same dive (same trajectory hash); a link whose stored
  * hash differs says so; a malformed link shows its message and leaves the saved motion, still
  * there after a reload; the classroom options; motion files imported by the picker and by a drop,
- * and a bad one; the trajectory hash of the same motion simulated in Node is measured.
+ * and a bad one; the same motion simulated in Node has the same trajectory hash.
  */
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
@@ -38,14 +38,11 @@ describe('sharing and keeping motions in a browser', () => {
     const original = await replay(a.page);
     expect(original.events).toHaveLength(5);
     expect(original.hash).toMatch(/^[0-9a-f]{64}$/);
-    // the same document simulated in Node: measured, not yet equal (Node's and Chromium's engines
-    // round some floating-point operations differently; see the report)
+    // the same document simulated in Node: the same trajectory, bit for bit (the core's own
+    // deterministic trigonometry makes Node's and Chromium's engines agree)
     const nodeHash = new OfflineMotion(5, original.events).report().trajectoryHash;
-    recordMeasurement('trajectoryHash105B', {
-      browser: original.hash,
-      node: nodeHash,
-      same: nodeHash === original.hash,
-    });
+    recordMeasurement('trajectoryHash105B', { browser: original.hash, node: nodeHash });
+    expect(nodeHash).toBe(original.hash);
     await a.page.getByRole('button', { name: 'Share' }).click();
     const link = await a.page.getByRole('textbox', { name: 'share link' }).inputValue();
     expect(link).toContain('#m1.');

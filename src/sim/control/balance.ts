@@ -7,6 +7,7 @@
 import { Vec3 } from 'cannon-es';
 import type { Character, Dof } from '../character/build';
 import { centerOfMass } from '../character/measure';
+import { atan2 } from '../detmath';
 import { GRAVITY } from '../world';
 import type { PoseController } from './pose';
 
@@ -86,7 +87,7 @@ export class BalanceController {
     this.com.vsub(m, this.tmp);
     const along = this.tmp.dot(f);
     const up = this.tmp.y;
-    const lean = Math.atan2(along, up);
+    const lean = atan2(along, up);
     const leanRate = (this.comVel.dot(f) * up - this.comVel.y * along) / (along * along + up * up);
     return {
       lean,

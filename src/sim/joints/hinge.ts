@@ -2,6 +2,7 @@
  * Hinge joint (1 DOF: ankle): the child turns about axis u of the parent. Two hard rows keep the
  * child's other two axes perpendicular to u; one PD row acts about u.
  */
+import { atan2 } from '../detmath';
 import { NEXT, relativeRotation, UNIT } from '../rotation';
 import { scratch, wrapAngle, type Joint } from './joint';
 
@@ -13,7 +14,7 @@ export function updateHingeRows(joint: Joint): void {
   const qc = joint.child.quaternion;
   relativeRotation(qp, qc, rel);
   rel.vmult(UNIT[v], tmp);
-  const angle = Math.atan2(tmp.dot(UNIT[w]), tmp.dot(UNIT[v]));
+  const angle = atan2(tmp.dot(UNIT[w]), tmp.dot(UNIT[v]));
   joint.angles[0] = angle;
 
   qp.vmult(UNIT[u], uWorld);

@@ -4,9 +4,9 @@
  * the PD rows act about u_parent and v_child, which stay perpendicular, so the joint has no
  * singular pose (arms straight down included).
  */
-import { UNIT } from '../rotation';
+import { atan2 } from '../detmath';
+import { relativeRotation, UNIT } from '../rotation';
 import { scratch, wrapAngle, type Joint } from './joint';
-import { relativeRotation } from '../rotation';
 
 export function updateUniversalRows(joint: Joint): void {
   const { rel, a: uWorld, b: vWorld, c: tmp, d: uxv } = scratch;
@@ -17,10 +17,10 @@ export function updateUniversalRows(joint: Joint): void {
   UNIT[u].cross(UNIT[v], uxv);
   // a: where the child's v axis has turned to, about u
   rel.vmult(UNIT[v], tmp);
-  const angleA = Math.atan2(tmp.dot(uxv), tmp.dot(UNIT[v]));
+  const angleA = atan2(tmp.dot(uxv), tmp.dot(UNIT[v]));
   // b: the parent's u axis seen from the child, about v
   rel.conjugate(scratch.err).vmult(UNIT[u], tmp);
-  const angleB = Math.atan2(tmp.dot(uxv), tmp.dot(UNIT[u]));
+  const angleB = atan2(tmp.dot(uxv), tmp.dot(UNIT[u]));
   joint.angles[0] = angleA;
   joint.angles[1] = angleB;
 

@@ -10,6 +10,7 @@ import { CoulombFriction } from '../../sim/friction';
 import { BalanceController, type BalanceSettings } from '../../sim/control/balance';
 import { PoseController, type PoseControllerState } from '../../sim/control/pose';
 import { PhysicsWorld, STEP } from '../../sim/world';
+import { setAxisRotation } from '../../sim/rotation';
 import { readBodyStates, writeBodyStates } from '../../sim/snapshot';
 import { STATE_STRIDE, type Recording } from '../../sim/recording';
 import { DIVER } from './diver';
@@ -113,7 +114,7 @@ export class DiveSimulation {
     const facingWater = this.facing === 'forward';
     const z = facingWater ? -(TOE_REACH + EDGE_GAP) : -(HEEL_REACH + EDGE_GAP);
     const turn = new Quaternion();
-    if (!facingWater) turn.setFromAxisAngle(new Vec3(0, 1, 0), Math.PI);
+    if (!facingWater) setAxisRotation(turn, 'y', Math.PI);
     placeCharacter(this.character, new Vec3(0, platform + SOLE_DEPTH + 0.0005, z), turn, angles);
     this.pose.jumpTo(angles, 0);
 
