@@ -35,8 +35,8 @@ const CASES: Case[] = [
     },
     until: 10,
   },
-  { name: '105B from 5 m', doc: motion('105b-5m.json') },
-  { name: '107C from 10 m', doc: motion('107c.json') },
+  { name: '105B from 5 m', doc: motion('105b.json') },
+  { name: '107C from 10 m', doc: motion('107c-10m.json') },
 ];
 
 function timeOnce(c: Case): { simulated: number; wall: number } {

@@ -31,7 +31,7 @@ describe('the optimizer', () => {
   });
 
   it('brings a dive whose extension came 0.1 s late back within 10 degrees of vertical', () => {
-    const doc = parseMotionJson(readFileSync('public/motions/diving/203c.json', 'utf8'));
+    const doc = parseMotionJson(readFileSync('public/motions/diving/203c-10m.json', 'utf8'));
     const last = doc.events.length - 1;
     const late = doc.events.map((e, i) => (i === last ? { ...e, t: e.t + 0.1 } : e));
     const lateReport = simulateMotion({ ...doc, events: late }).report;

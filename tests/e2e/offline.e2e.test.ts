@@ -24,7 +24,7 @@ afterAll(async () => {
   await browser?.close();
 });
 
-/** public/motions/diving/105b-5m.json */
+/** public/motions/diving/105b.json */
 const DIVE_105B: MotionEventData[] = [
   { t: 0, action: 'stand-forward', x: 0.998, y: 0.614 },
   { t: 0.461, action: 'crouch-arms-up', x: 0.802, y: 0.003 },

@@ -33,7 +33,7 @@ const notice = (page: Page) => page.getByTestId('motion-notice');
 
 describe('sharing and keeping motions in a browser', () => {
   it('a share link opened in a fresh tab replays the same dive; a malformed link changes nothing', async () => {
-    const a = await openApp(browser.context, `${url}?demo=105b-5m`, 1280, 800);
+    const a = await openApp(browser.context, `${url}?demo=105b`, 1280, 800);
     await waitForRecording(a.page);
     const original = await replay(a.page);
     expect(original.events).toHaveLength(5);
@@ -94,7 +94,7 @@ describe('sharing and keeping motions in a browser', () => {
   it('autoplay, speed and the minimal interface; a motion file imported, and a bad one refused', async () => {
     const { page, problems } = await openApp(
       browser.context,
-      `${url}?demo=105b-5m&autoplay=1&speed=0.5&minimal=1`,
+      `${url}?demo=105b&autoplay=1&speed=0.5&minimal=1`,
       1280,
       800,
     );

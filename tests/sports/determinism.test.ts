@@ -9,7 +9,7 @@ import { parseMotionJson } from '../../src/motion/document';
 import { runHash, simulateMotion } from '../../src/analysis/report';
 import { runEvents, stepOf } from '../../src/sports/diving/simulateDive';
 
-const FILE = 'public/motions/diving/203c.json';
+const FILE = 'public/motions/diving/203c-10m.json';
 const doc = parseMotionJson(readFileSync(FILE, 'utf8'));
 
 describe('determinism', () => {

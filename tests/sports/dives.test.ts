@@ -9,9 +9,10 @@ import { simulateMotion } from '../../src/analysis/report';
 
 const DIVES = [
   { file: '101a', code: '101A', platform: 5 },
-  { file: '203c', code: '203C' },
-  { file: '105b', code: '105B' },
-  { file: '5132d', code: '5132D' },
+  { file: '105b', code: '105B', platform: 5 },
+  { file: '203c-10m', code: '203C' },
+  { file: '105b-10m', code: '105B' },
+  { file: '5132d-10m', code: '5132D' },
 ];
 
 describe('the proof dives', () => {

@@ -23,7 +23,7 @@ describe('the diving environment', () => {
   });
 
   it('a dive is detected entering the water, slows under it and ends by itself', () => {
-    const doc = parseMotionJson(readFileSync('public/motions/diving/105b.json', 'utf8'));
+    const doc = parseMotionJson(readFileSync('public/motions/diving/105b-10m.json', 'utf8'));
     const run = simulateDive(diveInput(doc));
     const sim = run.simulation;
     const { firstWaterContact, upperBodyUnderWater } = sim.pool.moments;

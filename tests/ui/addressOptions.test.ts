@@ -6,9 +6,9 @@ import { parseMotion } from '../../src/motion/document';
 
 describe('address options', () => {
   it('reads a link, a demo and the classroom options', () => {
-    expect(addressOptions('?demo=105b-5m&autoplay=1&speed=0.5&minimal=1', '#m1.abc')).toEqual({
+    expect(addressOptions('?demo=105b&autoplay=1&speed=0.5&minimal=1', '#m1.abc')).toEqual({
       link: 'm1.abc',
-      demo: '105b-5m',
+      demo: '105b',
       autoplay: true,
       speed: 0.5,
       minimal: true,

@@ -11,7 +11,7 @@ import { simulateDive } from '../../src/sports/diving/simulateDive';
 import type { DiveEvent } from '../../src/sports/diving/simulation';
 import { firstChange, OfflineMotion } from '../../src/worker/offline';
 
-const doc = parseMotionJson(readFileSync('public/motions/diving/203c.json', 'utf8'));
+const doc = parseMotionJson(readFileSync('public/motions/diving/203c-10m.json', 'utf8'));
 const platform = 10 as const;
 const base: DiveEvent[] = doc.events.map((e) => ({ ...e }));
 const fresh = (events: DiveEvent[]) => recordingHash(simulateDive({ platform, events }).simulation.recording);

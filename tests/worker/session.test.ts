@@ -10,7 +10,7 @@ import { simulateMotion } from '../../src/analysis/report';
 import { FRAME_BODY_STRIDE } from '../../src/worker/protocol';
 
 describe('an online session', () => {
-  const doc = parseMotionJson(readFileSync('public/motions/diving/105b.json', 'utf8'));
+  const doc = parseMotionJson(readFileSync('public/motions/diving/105b-10m.json', 'utf8'));
 
   it('pressing the actions at their times gives the dive, and the recorded events replay bit for bit', () => {
     const session = new OnlineSession(doc.environment.platform, doc.events[0]);
