@@ -61,8 +61,15 @@ export interface MotionLibraryOptions {
   readonly now?: () => number;
 }
 
-/** Whether two motions have the same content: equal canonical JSON. */
-export const sameMotion = (a: MotionDocument, b: MotionDocument): boolean => motionJson(a) === motionJson(b);
+/**
+ * What makes a motion the same motion: its sport, environment and events in canonical JSON. The
+ * metadata is left out, so the same dive with and without a trajectory hash, or renamed, is one
+ * entry in the recent list, not two near-duplicates.
+ */
+const motionKey = (doc: MotionDocument): string => motionJson({ ...doc, meta: {} });
+
+/** Whether two motions are the same dive (metadata aside). */
+export const sameMotion = (a: MotionDocument, b: MotionDocument): boolean => motionKey(a) === motionKey(b);
 
 /** A stored entry around its motion (the motion itself is checked by parseMotion). */
 const EntrySchema = v.strictObject({
@@ -135,20 +142,19 @@ export class MotionLibrary {
 
   /**
    * Makes doc (from a link, a file, a demo, the recent list) the current motion. The previous
-   * current motion, if there is one and it is different, first goes to the top of the recent list;
+   * current motion, if there is one and it is another dive, first goes to the top of the recent list;
    * if that fails nothing is replaced, and the problem comes back.
    */
   open(doc: MotionDocument): OpenResult {
     let kept: MotionDocument | null = null;
     const result = this.attempt('open the motion', () => {
-      const json = motionJson(doc);
       const previous = this.readCurrent();
-      if (previous.kind === 'readable' && motionJson(previous.motion) !== json) {
+      if (previous.kind === 'readable' && !sameMotion(previous.motion, doc)) {
         this.writeRecent(previous.motion);
         kept = previous.motion;
       }
       this.setAsideIfUnreadable(previous);
-      this.storage.setItem(MOTION_STORAGE_KEYS.current, json);
+      this.storage.setItem(MOTION_STORAGE_KEYS.current, motionJson(doc));
     });
     return result.ok ? { ok: true, kept } : result;
   }
@@ -158,14 +164,13 @@ export class MotionLibrary {
     return this.attempt('keep the motion', () => this.writeRecent(parseMotion(doc)));
   }
 
-  /** Takes every motion equal to doc out of the recent list. */
+  /** Takes every motion that is the same dive as doc out of the recent list. */
   forget(doc: MotionDocument): LibraryResult {
     return this.attempt('forget the motion', () => {
-      const json = motionJson(doc);
       const stored = this.readRecent();
       this.storeRecent(
         stored,
-        stored.entries.filter((entry) => motionJson(entry.motion) !== json),
+        stored.entries.filter((entry) => !sameMotion(entry.motion, doc)),
       );
     });
   }
@@ -232,12 +237,11 @@ export class MotionLibrary {
     return recent;
   }
 
-  /** Puts doc first in the stored list, without any equal motion further down. */
+  /** Puts doc first in the stored list, without any copy of the same dive further down. */
   private writeRecent(doc: MotionDocument): void {
     const stored = this.readRecent();
-    const json = motionJson(doc);
     const entry: RecentMotion = { savedAt: new Date(this.now()).toISOString(), motion: doc };
-    this.storeRecent(stored, [entry, ...stored.entries.filter((e) => motionJson(e.motion) !== json)]);
+    this.storeRecent(stored, [entry, ...stored.entries.filter((e) => !sameMotion(e.motion, doc))]);
   }
 
   /** Writes entries, then the unreadable raw entries, up to MAX_RECENT_MOTIONS; an unreadable list is set aside first. */

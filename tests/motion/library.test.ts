@@ -109,6 +109,31 @@ describe('the motion library', () => {
     ).toHaveLength(1);
   });
 
+  it('keeps one entry for the same dive whatever its metadata (hash, title), the newest', () => {
+    const { library } = setUp();
+    library().remember(motion(1));
+    library().remember(motion(2));
+    const hashed = { ...motion(1), meta: { title: 'Renamed', trajectoryHash: 'a'.repeat(64) } };
+    library().remember(hashed);
+    expect(
+      library()
+        .load()
+        .recent.map((r) => r.motion),
+    ).toEqual([hashed, motion(2)]);
+    // opening the same dive with another hash keeps nothing: the current motion is not another dive
+    library().save(motion(3));
+    expect(library().open({ ...motion(3), meta: { trajectoryHash: 'b'.repeat(64) } })).toEqual({
+      ok: true,
+      kept: null,
+    });
+    expect(library().forget({ ...motion(2), meta: { title: 'x' } })).toEqual({ ok: true });
+    expect(
+      library()
+        .load()
+        .recent.map((r) => r.motion),
+    ).toEqual([hashed]);
+  });
+
   it('forgets a recent motion', () => {
     const { library } = setUp();
     library().remember(motion(1));
