@@ -2,7 +2,8 @@
  * The offline refinement panel, shown after a dive ends (or a motion is opened): play the
  * recording, undo/redo (Ctrl/Cmd+Z, Shift+Ctrl/Cmd+Z), delete the selected event, resimulate
  * after each edit or on demand, share a link, the reason an edit was refused, and the track.
- * In the minimal interface (?minimal=1) only the play button and the track.
+ * In the minimal interface (?minimal=1) only the play button and a read-only track: a class watches
+ * the dive, nothing edits it.
  */
 import { useEffect } from 'react';
 import { canRedo, canUndo } from '../state/history';
@@ -29,7 +30,7 @@ export function Timeline({ minimal = false }: { minimal?: boolean }) {
   }));
 
   useEffect(() => {
-    if (!s.active) return;
+    if (!s.active || minimal) return;
     const onKey = (e: KeyboardEvent) => {
       if (!(e.ctrlKey || e.metaKey) || e.altKey) return;
       const key = e.key.toLowerCase();
@@ -40,7 +41,7 @@ export function Timeline({ minimal = false }: { minimal?: boolean }) {
     };
     window.addEventListener('keydown', onKey);
     return () => window.removeEventListener('keydown', onKey);
-  }, [refiner, s.active]);
+  }, [refiner, s.active, minimal]);
 
   if (!s.active) return null;
   return (
@@ -105,7 +106,7 @@ export function Timeline({ minimal = false }: { minimal?: boolean }) {
           Edit refused: {s.refusal}
         </p>
       )}
-      <TimelineTrack />
+      <TimelineTrack readOnly={minimal} />
     </section>
   );
 }

@@ -3,13 +3,15 @@
  * arrows, PageUp/PageDown, Home/End) that shows the recorded frame at its time at once, and every
  * event as a marker at its time labelled with its action. Select a marker to edit its point on its
  * pad; drag it (or use the arrows: 10 ms, Shift 100 ms, Alt 1 ms) to retime it, Delete removes it.
+ * Read-only (the minimal interface for classes and slides): the markers show the events, the
+ * cursor scrubs, nothing edits the motion.
  */
 import { useRef, useState, type KeyboardEvent, type PointerEvent } from 'react';
 import { DIVING_ACTION_BY_ID } from '../sports/diving/actions';
 import { useOffline, useRefiner } from './driverContext';
 import { cursorAfterKey, retimeStep, secondsText, timeAtX, trackPercent } from './timelineMath';
 
-export function TimelineTrack() {
+export function TimelineTrack({ readOnly = false }: { readOnly?: boolean }) {
   const refiner = useRefiner();
   const { events, selected, cursor, duration } = useOffline((s) => ({
     events: s.history.present,
@@ -88,11 +90,24 @@ export function TimelineTrack() {
       {events.map((e, i) => {
         const t = drag?.index === i ? drag.t : e.t;
         const label = DIVING_ACTION_BY_ID.get(e.action)?.label ?? e.action;
+        const stage = DIVING_ACTION_BY_ID.get(e.action)?.stage ?? 'stand';
+        if (readOnly)
+          return (
+            <span
+              key={`${i}-${e.action}`}
+              className={`timeline-marker marker-${stage}`}
+              style={{ left: trackPercent(t, duration) }}
+              title={`${label} at ${secondsText(t)}`}
+              data-event={i}
+            >
+              <span className="marker-label">{label}</span>
+            </span>
+          );
         return (
           <button
             key={`${i}-${e.action}`}
             type="button"
-            className={`timeline-marker marker-${DIVING_ACTION_BY_ID.get(e.action)?.stage ?? 'stand'}`}
+            className={`timeline-marker marker-${stage}`}
             style={{ left: trackPercent(t, duration) }}
             aria-pressed={selected === i}
             aria-label={`${label} at ${secondsText(e.t)}`}

@@ -103,6 +103,16 @@ describe('sharing and keeping motions in a browser', () => {
     expect(await page.evaluate(() => window.__ap!.refiner.playhead.playing)).toBe(true);
     expect(await page.getByRole('region', { name: 'palette' }).count()).toBe(0);
     expect(await page.getByRole('button', { name: 'Undo' }).count()).toBe(0);
+    // the track is read-only: the markers are shown but are not controls, and the keys edit nothing
+    const before = (await replay(page)).events;
+    expect(await page.locator('.timeline-marker').count()).toBe(before.length);
+    expect(await page.locator('button.timeline-marker').count()).toBe(0);
+    await page.getByRole('slider', { name: 'time in the recording' }).focus();
+    await page.keyboard.press('Tab');
+    await page.keyboard.press('Shift+ArrowRight');
+    await page.keyboard.press('Delete');
+    await page.keyboard.press('Control+z');
+    expect((await replay(page)).events).toEqual(before);
     await page.close();
 
     const full = await openApp(browser.context, url, 1280, 800);
