@@ -17,6 +17,9 @@ import {
   waitForView,
 } from './appPage';
 import { recordMeasurement, RESULTS_DIR } from './measurements';
+import { readFileSync } from 'node:fs';
+import { parseMotionJson } from '../../src/motion/document';
+import { simulateMotion } from '../../src/analysis/report';
 
 const url = inject('appUrl');
 let browser: Browser;
@@ -119,6 +122,18 @@ describe('the online mode in a browser', () => {
     await timeline.waitFor();
     await expect.poll(() => timeline.locator('.timeline-marker').count()).toBe(4);
     // the offline replay of the online recording is the same trajectory, bit for bit
+    await waitForRecording(page);
+    expect((await sessionState(page)).report?.trajectoryHash).toBe(s.report?.trajectoryHash);
+    expect(await page.getByTestId('motion-notice').count()).toBe(0);
+    // exported, imported and resimulated: still the same trajectory, in the browser and in Node
+    const [download] = await Promise.all([
+      page.waitForEvent('download'),
+      page.getByRole('button', { name: 'Export' }).click(),
+    ]);
+    const exported = parseMotionJson(readFileSync((await download.path())!, 'utf8'));
+    expect(exported.meta.trajectoryHash).toBe(s.report?.trajectoryHash);
+    expect(simulateMotion(exported).report.trajectoryHash).toBe(s.report?.trajectoryHash);
+    await page.getByLabel('motion file to import').setInputFiles((await download.path())!);
     await waitForRecording(page);
     expect((await sessionState(page)).report?.trajectoryHash).toBe(s.report?.trajectoryHash);
     expect(await page.getByTestId('motion-notice').count()).toBe(0);
