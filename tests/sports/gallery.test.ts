@@ -1,0 +1,84 @@
+/**
+ * The gallery (public/motions/diving/gallery.json): every dive in it, simulated again from its
+ * motion file, is recognized as its own dive number and enters within 10 degrees of vertical; the
+ * deliberately bad entry (thesis figure 5.6) is marked and its entry is bad by the analysis's own
+ * verdict; the committed manifest is what `npm run gallery` writes now (same entries, same
+ * trajectory hashes); and the gallery covers the 28 dives the thesis lists.
+ */
+import { beforeAll, describe, expect, it } from 'vitest';
+import { readFileSync } from 'node:fs';
+import {
+  buildGallery,
+  GALLERY_SLOTS,
+  MANIFEST_FILE,
+  parseDiveCode,
+  POSES_PER_STRIP,
+  THESIS_DIVES,
+  type BuiltGallery,
+} from '../../src/cli/galleryBuild';
+import { diveCode } from '../../src/analysis/diveCatalog';
+import { CLEAN_ENTRY_ANGLE } from '../../src/ui/entryVerdict';
+import { readManifest, type GalleryManifest } from '../../src/ui/gallery/galleryManifest';
+
+/** deg: a gallery dive enters closer than this to vertical */
+const GALLERY_ENTRY_ANGLE = 10;
+
+const committed: GalleryManifest = readManifest(JSON.parse(readFileSync(MANIFEST_FILE, 'utf8')));
+let rebuilt: BuiltGallery;
+let seconds = 0;
+
+beforeAll(() => {
+  // every file simulated once (about 30 dives of 2-3 simulated seconds); the checks below share it
+  const start = performance.now();
+  rebuilt = buildGallery();
+  seconds = (performance.now() - start) / 1000;
+  console.log(`gallery: ${rebuilt.manifest.dives.length} dives simulated in ${seconds.toFixed(1)} s`);
+}, 600_000);
+
+describe('the gallery', () => {
+  it('has 28 thesis dives, in order, and the one bad entry', () => {
+    expect(THESIS_DIVES).toHaveLength(28);
+    expect(new Set(THESIS_DIVES).size).toBe(28);
+    for (const code of THESIS_DIVES) expect(diveCode(parseDiveCode(code))).toBe(code);
+    expect(GALLERY_SLOTS.filter((s) => s.badEntry)).toEqual([
+      { file: '403b-bad-entry.json', code: '403B', badEntry: true },
+    ]);
+  });
+
+  it('every dive in it is recognized as its own number, valid, entering within 10 degrees of vertical', () => {
+    const good = rebuilt.manifest.dives.filter((d) => !d.badEntry);
+    expect(good.length).toBeGreaterThan(0);
+    for (const dive of good) {
+      const what = `${dive.file}: ${dive.code} recognized as ${dive.recognized}, entry ${dive.entryAngle} deg`;
+      expect(dive.recognized, what).toBe(dive.code);
+      expect(dive.valid, what).toBe(true);
+      expect(dive.entryAngle, what).not.toBeNull();
+      expect(dive.entryAngle!, what).toBeLessThan(GALLERY_ENTRY_ANGLE);
+      expect(dive.dd, `${dive.file} has a DD for ${dive.platform} m`).not.toBeNull();
+      expect(dive.poses).toHaveLength(POSES_PER_STRIP);
+    }
+  });
+
+  it('the bad entry is marked, and the analysis calls its entry bad', () => {
+    const bad = rebuilt.manifest.dives.filter((d) => d.badEntry);
+    expect(bad.map((d) => d.file)).toEqual(['403b-bad-entry.json']);
+    for (const dive of bad) {
+      // still an inward 1½ pike, but not clean: the result card's verdict names what went wrong
+      expect(dive.recognized).toBe('403B');
+      expect(dive.entryAngle!).toBeGreaterThan(CLEAN_ENTRY_ANGLE);
+      expect(dive.verdict).toMatch(/over-rotated|short|twisted|flat|from vertical/);
+    }
+  });
+
+  it('gallery.json is up to date: npm run gallery writes the same entries and trajectory hashes', () => {
+    const hashes = (m: GalleryManifest) => m.dives.map((d) => [d.file, d.trajectoryHash]);
+    expect(hashes(committed)).toEqual(hashes(rebuilt.manifest));
+    expect(committed).toEqual(rebuilt.manifest);
+  });
+
+  it('covers the 28 dives the thesis lists', () => {
+    const covered = new Set(rebuilt.manifest.dives.filter((d) => !d.badEntry).map((d) => d.code));
+    const missing = THESIS_DIVES.filter((code) => !covered.has(code));
+    expect(missing, `no gallery dive yet for ${missing.join(' ')}`).toEqual([]);
+  });
+});
