@@ -34,11 +34,17 @@ export class MotionOpener {
 
   /**
    * Resimulates `doc` on the timeline; `from` names where it came from, for the notices. The
-   * motion it replaces goes to the recent list first (if that fails, nothing is replaced).
+   * motion it replaces goes to the recent list first (if that fails, nothing is replaced). cause
+   * 'retake': a new online dive, compared with the take before it (src/state/previousTake.ts).
    */
-  async open(doc: MotionDocument, from: string): Promise<boolean> {
+  async open(doc: MotionDocument, from: string, cause: 'opened' | 'retake' = 'opened'): Promise<boolean> {
     if (!this.keeper.keepBeforeOpening(doc)) return false;
-    const opened = await this.refiner.open(doc.environment.platform, [...doc.events], doc.meta.title ?? null);
+    const opened = await this.refiner.open(
+      doc.environment.platform,
+      [...doc.events],
+      doc.meta.title ?? null,
+      cause,
+    );
     if (!opened) {
       this.tell({
         tone: 'problem',
@@ -64,7 +70,7 @@ export class MotionOpener {
       if (next.status === prev.status) return;
       if (next.status === 'finished') {
         const doc = motionDocument(next.platform, next.events, next.report?.trajectoryHash ?? null);
-        void this.open(doc, 'The dive replayed offline');
+        void this.open(doc, 'The dive replayed offline', 'retake');
       } else if (next.status === 'loading') this.refiner.close();
     });
   }

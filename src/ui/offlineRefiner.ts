@@ -3,16 +3,18 @@
  * the worker's offline simulation, applies the timeline's edits with undo/redo, asks the worker to
  * resimulate (from the snapshot before the earliest change), and keeps the whole recording for the
  * render loop, which shows it at the playhead. The worker computes every frame; this only stores
- * them (in the session driver's FrameBuffer, never in React state).
+ * them (in the session driver's FrameBuffer, never in React state). Each recording of the same
+ * motion keeps the one it replaces as the previous take (src/state/previousTake.ts), for the ghost.
  */
 import type { SimulationClient, ResimulationAnswer } from '../worker/client';
 import type { MotionEventData } from '../worker/protocol';
 import { FRAME_BODY_STRIDE } from '../worker/protocol';
 import type { OfflineStore } from '../state/offlineStore';
-import type { PadPoint, Platform, SessionStore } from '../state/sessionStore';
+import type { EntryPose, PadPoint, Platform, SessionStore } from '../state/sessionStore';
 import { canRedo, canUndo, dropped, historyOf, recorded, redone, undone } from '../state/history';
 import { inserted, removed, repointed, retimed, sameEvents, type EditResult } from '../state/timelineEdits';
 import type { DivingActionId } from '../sports/diving/actionIds';
+import { createTakeStore, tookRecording, type TakeCause } from '../state/previousTake';
 import { EntryWatch } from './entryWatch';
 import type { OnlineSessionDriver } from './onlineSession';
 import { Playhead } from './playhead';
@@ -28,6 +30,8 @@ export class OfflineRefiner {
   private cursorShownAt = 0;
   /** bumped on every new recording, so the view draws again */
   revision = 0;
+  /** the recording on screen and the one before it of the same motion */
+  readonly takes = createTakeStore();
 
   constructor(
     readonly client: SimulationClient,
@@ -40,8 +44,17 @@ export class OfflineRefiner {
     return this.store.getState();
   }
 
-  /** Opens a motion on the timeline and simulates it whole. */
-  async open(platform: Platform, events: MotionEventData[], title: string | null = null): Promise<boolean> {
+  /**
+   * Opens a motion on the timeline and simulates it whole. cause 'retake' (a finished online dive)
+   * keeps the take on screen as the previous one if it is from the same platform; 'opened' (any
+   * other motion) leaves no previous take.
+   */
+  async open(
+    platform: Platform,
+    events: MotionEventData[],
+    title: string | null = null,
+    cause: Exclude<TakeCause, 'refined'> = 'opened',
+  ): Promise<boolean> {
     this.playhead.playing = false;
     this.store.setState({
       active: true,
@@ -55,7 +68,7 @@ export class OfflineRefiner {
     });
     // the view shows this motion's tower
     if (this.session.getState().platform !== platform) this.session.setState({ platform });
-    return this.took(events, await this.client.load(platform, events));
+    return this.took(events, await this.client.load(platform, events), cause);
   }
 
   /** Back to the online mode (a restart): the timeline goes. */
@@ -69,10 +82,10 @@ export class OfflineRefiner {
     const events = this.state.history.present;
     if (sameEvents(events, this.state.simulated) && !this.state.resimulating) return true;
     this.store.setState({ resimulating: true });
-    return this.took(events, await this.client.edit(events));
+    return this.took(events, await this.client.edit(events), 'refined');
   }
 
-  private took(events: MotionEventData[], answer: ResimulationAnswer): boolean {
+  private took(events: MotionEventData[], answer: ResimulationAnswer, cause: TakeCause): boolean {
     if (answer.type === 'refused') {
       // the worker refused what the checks let through: the edit is taken back
       this.store.setState((s) => ({
@@ -92,7 +105,16 @@ export class OfflineRefiner {
     );
     this.states = all;
     this.frameInterval = answer.frames.interval;
-    this.showRecording(answer);
+    const entryPose = this.showRecording(answer);
+    // `all` is a new array for each recording and never written again: the take keeps it as it is
+    const take = {
+      platform: this.state.platform,
+      events,
+      recording: { states: all, interval: this.frameInterval, frameCount: answer.frameCount, bodies },
+      report: answer.report,
+      entryPose,
+    };
+    this.takes.setState((s) => tookRecording(s, take, cause));
     const duration = Math.max(0, (answer.frameCount - 1) * this.frameInterval);
     this.playhead.seek(this.playhead.time, duration);
     this.revision++;
@@ -106,8 +128,11 @@ export class OfflineRefiner {
     return true;
   }
 
-  /** The whole recording into the view's frame buffer and a new water-entry watch; the report in. */
-  private showRecording(answer: Extract<ResimulationAnswer, { type: 'resimulated' }>): void {
+  /**
+   * The whole recording into the view's frame buffer and a new water-entry watch; the report in.
+   * Returns the pose at the first water contact.
+   */
+  private showRecording(answer: Extract<ResimulationAnswer, { type: 'resimulated' }>): EntryPose | null {
     const { online } = this;
     if (!online.frames || online.frames.bodies !== answer.geometry.length) online.adopt(answer.geometry);
     online.frames!.clear();
@@ -115,7 +140,9 @@ export class OfflineRefiner {
     const watch = new EntryWatch(answer.geometry);
     watch.push(0, this.frameInterval, answer.frameCount, this.states);
     online.entryWatch = watch;
-    this.session.setState({ report: answer.report, entryPose: watch.entry?.pose ?? null });
+    const entryPose = watch.entry?.pose ?? null;
+    this.session.setState({ report: answer.report, entryPose });
+    return entryPose;
   }
 
   /** An edit of the events: refused with its reason, or recorded (and resimulated if automatic). */
@@ -172,6 +199,11 @@ export class OfflineRefiner {
       return { history, selected, refusal: null };
     });
     return this.state.autoResimulate ? this.resimulate() : Promise.resolve(true);
+  }
+
+  /** The "Show previous take" choice: the ghost and the comparison of outcomes. */
+  showPrevious(on: boolean): void {
+    this.takes.setState({ show: on });
   }
 
   setAutoResimulate(on: boolean): void {
