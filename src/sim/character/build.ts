@@ -178,7 +178,10 @@ const tmp = new Vec3();
 
 /**
  * Places every body by forward kinematics: the root at `position` with `orientation`, each joint at
- * the given angles (missing ones 0), all velocities zero.
+ * the given angles (missing ones 0), all velocities zero. The joints are walked in table order, so a
+ * table lists each joint after the one that places its parent. A joint whose child is already placed
+ * closes a loop (the snowboarder's two ankles on one board): it moves nothing, and its rows hold the
+ * loop together from the first step (exactly, when the angles are consistent around the loop).
  */
 export function placeCharacter(
   character: Character,
@@ -189,10 +192,14 @@ export function placeCharacter(
   const root = character.linkByName.get(character.table.root)!;
   root.body.position.copy(position);
   root.body.quaternion.copy(orientation);
+  const placed = new Set<Body>([root.body]);
   const jointAngles = new Float64Array(3);
   for (const joint of character.joints) {
     const parent = joint.parent;
     const child = joint.child;
+    if (!placed.has(parent)) throw new Error(`joint ${joint.name}: its parent is placed by a later joint`);
+    if (placed.has(child)) continue;
+    placed.add(child);
     for (let i = 0; i < joint.dofAxes.length; i++) {
       const dof = character.dofByName.get(`${joint.name}.${joint.dofAxes[i]}`)!;
       jointAngles[i] = dof.sign * (angles[dof.name] ?? 0);
