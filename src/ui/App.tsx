@@ -8,6 +8,7 @@ import { SceneView } from './SceneView';
 import { TimeControls } from './TimeControls';
 import { Timeline } from './Timeline';
 import { MotionMenu } from './MotionMenu';
+import { GalleryButton } from './gallery/GalleryButton';
 
 export function App({ minimal = false }: { minimal?: boolean }) {
   return (
@@ -18,6 +19,7 @@ export function App({ minimal = false }: { minimal?: boolean }) {
         </h1>
         <TimeControls />
         {!minimal && <MotionMenu />}
+        {!minimal && <GalleryButton />}
         <p className="topbar-help">
           Press a pad where you want it (x to the right, y up) · Alt+K play/pause · Alt+L step · Alt+R restart
         </p>

@@ -1,0 +1,92 @@
+/**
+ * The gallery in headless Chromium: the top bar's Gallery button opens a dialog listing every dive
+ * of public/motions/diving/gallery.json with its number, DD and a pose-strip thumbnail (the bad
+ * entry marked, with its verdict); arrow keys move between the dives and Escape closes; a click on
+ * 105B opens it through the opener and plays it from the start, the result card says 105B, the
+ * trajectory is the manifest's (Node's hash), and the motion it replaced is in Recent.
+ */
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { readFileSync } from 'node:fs';
+import { launchChromium, type Browser } from './browser';
+import { openApp, waitForRecording } from './appPage';
+import { recordMeasurement } from './measurements';
+import { readManifest } from '../../src/ui/gallery/galleryManifest';
+import { parseMotionJson } from '../../src/motion/document';
+
+const url = inject('appUrl');
+const manifest = readManifest(JSON.parse(readFileSync('public/motions/diving/gallery.json', 'utf8')));
+const motion105B = parseMotionJson(readFileSync('public/motions/diving/105b.json', 'utf8'));
+let browser: Browser;
+
+beforeAll(async () => {
+  browser = await launchChromium();
+});
+afterAll(async () => {
+  await browser?.close();
+});
+
+describe('the gallery in a browser', () => {
+  it('lists the dives with numbers, DDs and pose strips; one click loads and plays 105B, the previous motion kept in Recent', async () => {
+    // the motion on the timeline before: 101A, opened as a demo
+    const { page, problems } = await openApp(browser.context, `${url}?demo=101a`, 1280, 800);
+    await waitForRecording(page);
+    const dialog = page.getByRole('dialog', { name: /^Gallery/ });
+    const opening = Date.now();
+    await page.getByRole('button', { name: 'Gallery', exact: true }).click();
+    const list = dialog.getByRole('list', { name: 'gallery dives' });
+    await list.waitFor();
+    recordMeasurement('galleryOpenMs', Date.now() - opening);
+
+    // every manifest entry, in order, with its number, name, DD and a thumbnail of its poses
+    const rows = list.getByRole('listitem');
+    expect(await rows.count()).toBe(manifest.dives.length);
+    for (const [i, dive] of manifest.dives.entries()) {
+      const row = rows.nth(i);
+      expect(await row.getAttribute('data-code')).toBe(dive.code);
+      const pick = row.locator('.gallery-pick');
+      expect(await pick.getAttribute('aria-label')).toMatch(new RegExp(`^${dive.code} ${dive.name}, DD `));
+      expect(await row.locator('.gallery-dd').textContent()).toBe(`DD ${dive.dd!.toFixed(1)}`);
+      const strip = row.getByRole('img');
+      expect(await strip.getAttribute('data-poses')).toBe(String(dive.poses.length));
+      expect(await strip.locator('line').count()).toBe(dive.poses.length * manifest.figure.bones.length);
+      const box = await strip.boundingBox();
+      expect(box!.width).toBeGreaterThan(100);
+      expect(await row.getByRole('link').getAttribute('href')).toMatch(new RegExp(`\\?demo=${dive.demo}$`));
+      expect(await row.locator('.gallery-badge').count()).toBe(dive.badEntry ? 1 : 0);
+      if (dive.badEntry) expect(await row.locator('.gallery-verdict').textContent()).toBe(dive.verdict);
+    }
+    await page.screenshot({ path: 'test-results/gallery.png' });
+
+    // keyboard: the arrows move between the dives, Escape closes
+    await rows.nth(0).locator('.gallery-pick').focus();
+    await page.keyboard.press('ArrowDown');
+    expect(await page.evaluate(() => document.activeElement?.closest('li')?.dataset.code)).toBe(
+      manifest.dives[1].code,
+    );
+    await page.keyboard.press('Escape');
+    await dialog.waitFor({ state: 'hidden' });
+
+    // one click on 105B: opened through the opener, resimulated and played from the start
+    await page.getByRole('button', { name: 'Gallery', exact: true }).click();
+    await list.getByRole('button', { name: /^105B forward 2½ somersaults pike, DD 2\.6, 5 m/ }).click();
+    await dialog.waitFor({ state: 'hidden' });
+    await expect
+      .poll(() => page.evaluate(() => window.__ap!.offline().history.present), { timeout: 60_000 })
+      .toEqual(motion105B.events);
+    await waitForRecording(page);
+    await expect
+      .poll(() => page.evaluate(() => window.__ap!.refiner.playhead.time), { timeout: 10_000 })
+      .toBeGreaterThan(0.2);
+    expect(await page.getByRole('region', { name: 'result' }).getByTestId('dive-code').textContent()).toBe(
+      '105B',
+    );
+    const hash = await page.evaluate(() => window.__ap!.state().report?.trajectoryHash);
+    expect(hash).toBe(manifest.dives.find((d) => d.code === '105B' && !d.badEntry)!.trajectoryHash);
+
+    // the motion it replaced is in Recent
+    await page.getByText(/^Recent \(\d+\)$/).click();
+    expect(await page.getByRole('button', { name: /^101A forward dive straight, 5 m/ }).count()).toBe(1);
+    expect(problems).toEqual([]);
+    await page.close();
+  });
+});
