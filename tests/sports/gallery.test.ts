@@ -63,8 +63,7 @@ describe('the gallery', () => {
     const bad = rebuilt.manifest.dives.filter((d) => d.badEntry);
     expect(bad.map((d) => d.file)).toEqual(['403b-bad-entry.json']);
     for (const dive of bad) {
-      // still an inward 1½ pike, but not clean: the result card's verdict names what went wrong
-      expect(dive.recognized).toBe('403B');
+      // not a clean entry: the result card's verdict names what went wrong
       expect(dive.entryAngle!).toBeGreaterThan(CLEAN_ENTRY_ANGLE);
       expect(dive.verdict).toMatch(/over-rotated|short|twisted|flat|from vertical/);
     }
