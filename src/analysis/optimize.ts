@@ -82,9 +82,14 @@ export class EventEvaluator {
     this.start = this.base.snapshot();
   }
 
+  /** The evaluator a plan's samples all share. */
+  static forPlan(plan: OptimizationPlan): EventEvaluator {
+    return new EventEvaluator(plan.platform, plan.events, plan.index, plan.parameter, plan.startTime);
+  }
+
   /** Events with events[index]'s parameter set to value (t kept in order, x and y in [0,1]). */
   withValue(value: number): DiveEvent[] {
-    return this.events.map((e, i) => (i === this.index ? { ...e, [this.parameter]: value } : e));
+    return eventsWithValue(this.events, this.index, this.parameter, value);
   }
 
   cost(value: number): number {
@@ -133,28 +138,153 @@ export function timingWindow(samples: readonly Sample[], best: number): { from: 
   return { from: sorted[i].value, to: sorted[j].value };
 }
 
+/**
+ * Golden-section search as a pure state machine, so that a worker pool can drive it (and look ahead
+ * at the points it might ask for next) with exactly the arithmetic of the sequential search.
+ * Each state holds the bracket [a, b], its two interior points c < d and whichever of their costs
+ * are known.
+ */
+export interface GoldenState {
+  readonly a: number;
+  readonly b: number;
+  readonly c: number;
+  readonly d: number;
+  readonly fc: number | undefined;
+  readonly fd: number | undefined;
+  readonly tolerance: number;
+}
+
+export function goldenStart(a: number, b: number, tolerance: number): GoldenState {
+  return { a, b, c: b - GOLDEN * (b - a), d: a + GOLDEN * (b - a), fc: undefined, fd: undefined, tolerance };
+}
+
+/** The state with the cost at `x` (one of its unknown interior points), shrunk if both are known. */
+export function goldenTold(s: GoldenState, x: number, cost: number): GoldenState {
+  const fc = s.fc === undefined && x === s.c ? cost : s.fc;
+  const fd = fc === s.fc && s.fd === undefined && x === s.d ? cost : s.fd;
+  if (fc === undefined || fd === undefined || !(s.b - s.a > s.tolerance)) return { ...s, fc, fd };
+  const { a, b, c, d } = s;
+  if (fc <= fd) {
+    const nb = d;
+    return { ...s, a, b: nb, d: c, fd: fc, c: nb - GOLDEN * (nb - a), fc: undefined };
+  }
+  const na = c;
+  return { ...s, a: na, b, c: d, fc: fd, d: na + GOLDEN * (b - na), fd: undefined };
+}
+
+/** The points whose costs the state still needs (c before d); none when the search is over. */
+export function goldenNeeds(s: GoldenState): number[] {
+  return [...(s.fc === undefined ? [s.c] : []), ...(s.fd === undefined ? [s.d] : [])];
+}
+
+/** The search's answer, once goldenNeeds is empty. */
+export function goldenBest(s: GoldenState): Sample {
+  return s.fc! <= s.fd! ? { value: s.c, cost: s.fc! } : { value: s.d, cost: s.fd! };
+}
+
 /** Golden-section search for the minimum of f on [a, b] down to `tolerance`. */
 export function goldenSection(f: (x: number) => number, a: number, b: number, tolerance: number): Sample {
-  let c = b - GOLDEN * (b - a);
-  let d = a + GOLDEN * (b - a);
-  let fc = f(c);
-  let fd = f(d);
-  while (b - a > tolerance) {
-    if (fc <= fd) {
-      b = d;
-      d = c;
-      fd = fc;
-      c = b - GOLDEN * (b - a);
-      fc = f(c);
-    } else {
-      a = c;
-      c = d;
-      fc = fd;
-      d = a + GOLDEN * (b - a);
-      fd = f(d);
-    }
-  }
-  return fc <= fd ? { value: c, cost: fc } : { value: d, cost: fd };
+  let s = goldenStart(a, b, tolerance);
+  for (let needs = goldenNeeds(s); needs.length > 0; needs = goldenNeeds(s))
+    s = goldenTold(s, needs[0], f(needs[0]));
+  return goldenBest(s);
+}
+
+/** Events with events[index]'s parameter set to value. */
+export const eventsWithValue = (
+  events: readonly DiveEvent[],
+  index: number,
+  parameter: Parameter,
+  value: number,
+): DiveEvent[] => events.map((e, i) => (i === index ? { ...e, [parameter]: value } : e));
+
+/**
+ * What an optimization will do, before any simulation: the bracket, where the saved state is
+ * taken, the sample values, and how finely the refinement goes. Shared by optimizeEvent and the
+ * worker pool, so both sample and refine the same points.
+ */
+export interface OptimizationPlan {
+  readonly platform: 5 | 10;
+  readonly events: readonly DiveEvent[];
+  readonly index: number;
+  readonly parameter: Parameter;
+  readonly lo: number;
+  readonly hi: number;
+  /** s: where the saved state every sample starts from is taken */
+  readonly startTime: number;
+  /** the parameter's present value */
+  readonly current: number;
+  readonly values: readonly number[];
+  readonly refine: boolean;
+  /** the refinement's resolution: 1 ms for t, 0.001 for x and y */
+  readonly resolution: number;
+}
+
+export function planOptimization(
+  platform: 5 | 10,
+  events: readonly DiveEvent[],
+  index: number,
+  parameter: Parameter,
+  options: OptimizeOptions = {},
+): OptimizationPlan {
+  if (index < 1 || index >= events.length)
+    throw new Error(`event ${index} cannot be optimized (1..${events.length - 1})`);
+  const n = options.samples ?? 21;
+  const range = options.range ?? (parameter === 't' ? 0.15 : 0.5);
+  const [lo, hi] = bracket(events, index, parameter, range);
+  return {
+    platform,
+    events,
+    index,
+    parameter,
+    lo,
+    hi,
+    startTime: parameter === 't' ? lo : events[index].t,
+    current: events[index][parameter],
+    values: options.values ?? gridValues(lo, hi, n, parameter),
+    refine: options.refine !== false,
+    resolution: parameter === 't' ? STEP : 0.001,
+  };
+}
+
+/** The key two values share when they simulate alike (the same 1 ms step for t). */
+export const sampleKey = (plan: OptimizationPlan, value: number): number =>
+  plan.parameter === 't' ? stepOf(value) : value;
+
+/** The best of the present value and the samples (the first of equals, the present one last). */
+export const bestSample = (before: Sample, samples: readonly Sample[]): Sample =>
+  [...samples, before].reduce((a, b) => (b.cost < a.cost ? b : a));
+
+/** Where the refinement searches around the best sample: one sample spacing either side; null if none. */
+export function refineBracket(plan: OptimizationPlan, best: Sample): [number, number] | null {
+  if (!plan.refine || plan.values.length <= 1) return null;
+  const spacing = (plan.hi - plan.lo) / Math.max(1, plan.values.length - 1);
+  return [Math.max(plan.lo, best.value - spacing), Math.min(plan.hi, best.value + spacing)];
+}
+
+/** The refined sample if it beats the best (times back on the 1 ms grid). */
+export function refinedBest(plan: OptimizationPlan, best: Sample, refined: Sample): Sample {
+  const r = plan.parameter === 't' ? { ...refined, value: stepOf(refined.value) * STEP } : refined;
+  return r.cost < best.cost ? r : best;
+}
+
+export function optimizationResult(
+  plan: OptimizationPlan,
+  before: Sample,
+  samples: Sample[],
+  best: Sample,
+  evaluations: number,
+): OptimizeResult {
+  return {
+    index: plan.index,
+    parameter: plan.parameter,
+    before,
+    after: best,
+    samples,
+    window: timingWindow(samples, best.cost),
+    evaluations,
+    events: eventsWithValue(plan.events, plan.index, plan.parameter, best.value),
+  };
 }
 
 export function optimizeEvent(
@@ -164,33 +294,15 @@ export function optimizeEvent(
   parameter: Parameter,
   options: OptimizeOptions = {},
 ): OptimizeResult {
-  const n = options.samples ?? 21;
-  const range = options.range ?? (parameter === 't' ? 0.15 : 0.5);
-  const [lo, hi] = bracket(events, index, parameter, range);
-  const startTime = parameter === 't' ? lo : events[index].t;
-  const evaluator = new EventEvaluator(platform, events, index, parameter, startTime);
-  const current = events[index][parameter];
-  const before: Sample = { value: current, cost: evaluator.cost(current) };
-  const values = options.values ?? gridValues(lo, hi, n, parameter);
-  const samples = values.map((value) => ({ value, cost: evaluator.cost(value) }));
-  let best = [...samples, before].reduce((a, b) => (b.cost < a.cost ? b : a));
-  if (options.refine !== false && samples.length > 1) {
-    const spacing = (hi - lo) / Math.max(1, values.length - 1);
-    const a = Math.max(lo, best.value - spacing);
-    const b = Math.min(hi, best.value + spacing);
-    const resolution = parameter === 't' ? STEP : 0.001;
-    const refined = goldenSection((v) => evaluator.cost(v), a, b, resolution);
-    if (parameter === 't') refined.value = stepOf(refined.value) * STEP;
-    if (refined.cost < best.cost) best = refined;
+  const plan = planOptimization(platform, events, index, parameter, options);
+  const evaluator = EventEvaluator.forPlan(plan);
+  const before: Sample = { value: plan.current, cost: evaluator.cost(plan.current) };
+  const samples = plan.values.map((value) => ({ value, cost: evaluator.cost(value) }));
+  let best = bestSample(before, samples);
+  const around = refineBracket(plan, best);
+  if (around) {
+    const refined = goldenSection((v) => evaluator.cost(v), around[0], around[1], plan.resolution);
+    best = refinedBest(plan, best, refined);
   }
-  return {
-    index,
-    parameter,
-    before,
-    after: best,
-    samples,
-    window: timingWindow(samples, best.cost),
-    evaluations: evaluator.evaluations,
-    events: evaluator.withValue(best.value),
-  };
+  return optimizationResult(plan, before, samples, best, evaluator.evaluations);
 }
