@@ -57,6 +57,15 @@ describe('the gallery in a browser', () => {
     }
     await page.screenshot({ path: 'test-results/gallery.png' });
 
+    // a dive's short link, copied
+    await browser.context.grantPermissions(['clipboard-read', 'clipboard-write'], {
+      origin: new URL(url).origin,
+    });
+    const row105B = list.locator('li[data-code="105B"]').first();
+    await row105B.getByRole('button', { name: 'copy the link to 105B' }).click();
+    await expect.poll(() => row105B.getByRole('status').textContent()).toBe('copied');
+    expect(await page.evaluate(() => navigator.clipboard.readText())).toBe(`${url}?demo=105b`);
+
     // keyboard: the arrows move between the dives, Escape closes
     await rows.nth(0).locator('.gallery-pick').focus();
     await page.keyboard.press('ArrowDown');
