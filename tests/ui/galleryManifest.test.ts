@@ -1,0 +1,43 @@
+/**
+ * The gallery panel's reading of gallery.json: the committed manifest reads; a broken one is
+ * refused with what is wrong; a dive's short link is the page's address with ?demo=NAME.
+ */
+import { describe, expect, it } from 'vitest';
+import { readFileSync } from 'node:fs';
+import { readManifest } from '../../src/ui/gallery/galleryManifest';
+import { demoLink, galleryUrl } from '../../src/ui/gallery/galleryLoad';
+
+const committed = JSON.parse(readFileSync('public/motions/diving/gallery.json', 'utf8'));
+
+describe('the gallery manifest as the panel reads it', () => {
+  it('reads the committed gallery.json', () => {
+    const manifest = readManifest(committed);
+    expect(manifest.dives.length).toBeGreaterThan(0);
+    expect(manifest.figure.points[manifest.figure.head]).toBe('head');
+  });
+
+  it('refuses a manifest that is not one, naming the problem', () => {
+    const dive = committed.dives[0];
+    const cases: [unknown, RegExp][] = [
+      [null, /not a gallery manifest/],
+      [{ ...committed, version: 2 }, /not a gallery manifest/],
+      [{ ...committed, figure: { ...committed.figure, bones: [[0, 99]] } }, /bone/],
+      [{ ...committed, figure: { ...committed.figure, head: -1 } }, /head/],
+      [{ ...committed, dives: 'none' }, /lists no dives/],
+      [{ ...committed, dives: [{ ...dive, code: 105 }] }, /no code/],
+      [{ ...committed, dives: [{ ...dive, dd: '2.6' }] }, /dd, entryAngle and flightTime/],
+      [{ ...committed, dives: [{ ...dive, poses: [{ t: 1, points: [[0, 0]] }] }] }, /pose does not match/],
+    ];
+    for (const [json, message] of cases) expect(() => readManifest(json)).toThrow(message);
+  });
+
+  it('gives each dive a short demo link under the app base', () => {
+    expect(galleryUrl('/ap/')).toBe('/ap/motions/diving/gallery.json');
+    expect(demoLink('https://example.org/ap/?speed=0.5#m1.x', '/ap/', '105b')).toBe(
+      'https://example.org/ap/?demo=105b',
+    );
+    expect(demoLink('http://127.0.0.1:4173/', '/', '403b-bad-entry')).toBe(
+      'http://127.0.0.1:4173/?demo=403b-bad-entry',
+    );
+  });
+});
