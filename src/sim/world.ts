@@ -7,6 +7,7 @@
 import { Body, NaiveBroadphase, World } from 'cannon-es';
 import { applyGyroscopicStep } from './gyroscopic';
 import { FlatGSSolver } from './solver';
+import { WorldStepper } from './worldStep';
 
 /** s: the integration step of the thesis and of every simulation here */
 export const STEP = 0.001;
@@ -35,6 +36,8 @@ export class PhysicsWorld {
   stepCount = 0;
   private readonly hooks: StepHook[] = [];
   private dynamicBodies: Body[] = [];
+  /** cannon's World.step(dt) without the bookkeeping we never read (worldStep.ts) */
+  private readonly stepper: WorldStepper;
 
   constructor() {
     const world = new World({ gravity: { x: 0, y: -GRAVITY, z: 0 } as never, allowSleep: false });
@@ -51,6 +54,7 @@ export class PhysicsWorld {
     world.defaultContactMaterial.contactEquationStiffness = 1e7;
     world.defaultContactMaterial.contactEquationRelaxation = 3;
     this.world = world;
+    this.stepper = new WorldStepper(world);
   }
 
   get time(): number {
@@ -70,7 +74,7 @@ export class PhysicsWorld {
     const t = this.time;
     for (const hook of this.hooks) hook.beforeStep?.(t);
     for (const body of this.dynamicBodies) applyGyroscopicStep(body, this.h);
-    this.world.step(this.h);
+    this.stepper.step(this.h);
     this.stepCount++;
     const t1 = this.time;
     for (const hook of this.hooks) hook.afterStep?.(t1);

@@ -1,0 +1,307 @@
+/**
+ * One world step, doing exactly the floating-point work of cannon-es 0.20.0's World.internalStep in
+ * the same order, without the bookkeeping this project never reads: the collision matrices and
+ * overlap keepers (they only feed 'collide' / 'beginContact' events, and no listener exists), the
+ * sleeping checks (sleep is off), the damping of bodies with zero damping (v * 1 is v), and the
+ * narrowphase of shape pairs that cannot touch. That last filter is the one place where work is
+ * skipped that cannon does: a shape pair is left out only when one shape is a box lying along the
+ * world axes (the platform) and the other's world bounding box is further than SEPARATION_MARGIN
+ * from it along some world axis. cannon's sphere-box and box-box tests then provably return no
+ * contact (sphere-box needs the sphere within its radius of the box; box-box's separating-axis test
+ * checks the axis-aligned box's face normals, the world axes, first), so the contacts, their order
+ * and every number the solver sees are the same as cannon's; the trajectory hashes of every motion
+ * file are unchanged (scratch/speed/hashes.ts).
+ */
+import {
+  Body,
+  Box,
+  ContactEquation,
+  FrictionEquation,
+  Quaternion,
+  Shape,
+  Sphere,
+  Vec3,
+  World,
+  type Narrowphase,
+} from 'cannon-es';
+
+/**
+ * m: the gap beyond which a shape pair is skipped. Far above the rounding of the bounding boxes
+ * (~1e-14 m at these coordinates), far below anything that matters physically.
+ */
+export const SEPARATION_MARGIN = 1e-6;
+
+const preStepEvent = { type: 'preStep' };
+const postStepEvent = { type: 'postStep' };
+
+/** A resolver of cannon's narrowphase, as getContacts calls it. */
+type Resolver = (
+  this: Narrowphase,
+  si: Shape,
+  sj: Shape,
+  xi: Vec3,
+  xj: Vec3,
+  qi: Quaternion,
+  qj: Quaternion,
+  bi: Body,
+  bj: Body,
+  rsi: Shape,
+  rsj: Shape,
+  justTest: boolean,
+) => boolean | void;
+
+/** The narrowphase fields getContacts sets; cannon's typings leave some of them out. */
+interface NarrowphaseState {
+  contactPointPool: ContactEquation[];
+  frictionEquationPool: FrictionEquation[];
+  result: ContactEquation[];
+  frictionResult: FrictionEquation[];
+  currentContactMaterial: World['defaultContactMaterial'];
+}
+
+/** The per-world state cannon keeps in module variables (its pools and pair arrays). */
+export class WorldStepper {
+  private readonly p1: Body[] = [];
+  private readonly p2: Body[] = [];
+  private readonly oldContacts: ContactEquation[] = [];
+  private readonly frictionPool: FrictionEquation[] = [];
+  private readonly qi = new Quaternion();
+  private readonly qj = new Quaternion();
+  private readonly xi = new Vec3();
+  private readonly xj = new Vec3();
+  /** world half extents of the shape being tested against an axis-aligned box */
+  private readonly extent = new Vec3();
+
+  constructor(readonly world: World) {}
+
+  /** World.step(dt) with one argument: internalStep, then time += dt. */
+  step(dt: number): void {
+    this.internalStep(dt);
+    this.world.time += dt;
+  }
+
+  private internalStep(dt: number): void {
+    const world = this.world;
+    world.dt = dt;
+    const contacts = world.contacts;
+    const p1 = this.p1;
+    const p2 = this.p2;
+    const bodies = world.bodies;
+    const N = bodies.length;
+    const solver = world.solver;
+    const gravity = world.gravity;
+    const DYNAMIC = Body.DYNAMIC;
+    const constraints = world.constraints;
+    const gx = gravity.x;
+    const gy = gravity.y;
+    const gz = gravity.z;
+
+    for (let i = 0; i !== N; i++) {
+      const bi = bodies[i];
+      if (bi.type === DYNAMIC) {
+        const f = bi.force;
+        const m = bi.mass;
+        f.x += m * gx;
+        f.y += m * gy;
+        f.z += m * gz;
+      }
+    }
+    for (let i = 0; i !== world.subsystems.length; i++) world.subsystems[i].update();
+
+    p1.length = 0;
+    p2.length = 0;
+    world.broadphase.collisionPairs(world, p1, p2);
+    // Remove constrained pairs with collideConnected == false
+    for (let i = 0; i !== constraints.length; i++) {
+      const c = constraints[i];
+      if (!c.collideConnected) {
+        for (let j = p1.length - 1; j >= 0; j -= 1) {
+          if ((c.bodyA === p1[j] && c.bodyB === p2[j]) || (c.bodyB === p1[j] && c.bodyA === p2[j])) {
+            p1.splice(j, 1);
+            p2.splice(j, 1);
+          }
+        }
+      }
+    }
+
+    // Contact equations and friction equations of the last step are reused, as cannon does.
+    const oldContacts = this.oldContacts;
+    for (let i = 0; i !== contacts.length; i++) oldContacts.push(contacts[i]);
+    contacts.length = 0;
+    const frictionEquations = world.frictionEquations;
+    for (let i = 0; i !== frictionEquations.length; i++) this.frictionPool.push(frictionEquations[i]);
+    frictionEquations.length = 0;
+    this.getContacts(contacts, frictionEquations);
+
+    for (let i = 0; i < frictionEquations.length; i++) solver.addEquation(frictionEquations[i]);
+    for (let k = 0; k !== contacts.length; k++) {
+      const c = contacts[k];
+      const bi = c.bi;
+      const bj = c.bj;
+      if (bi.material && bj.material) {
+        if (bi.material.restitution >= 0 && bj.material.restitution >= 0) {
+          c.restitution = bi.material.restitution * bj.material.restitution;
+        }
+      }
+      solver.addEquation(c);
+    }
+
+    for (let i = 0; i !== constraints.length; i++) {
+      const c = constraints[i];
+      c.update();
+      for (let j = 0, n = c.equations.length; j !== n; j++) solver.addEquation(c.equations[j]);
+    }
+    solver.solve(dt, world);
+    solver.removeAllEquations();
+
+    // Damping; pow(1 - 0, dt) is exactly 1 and v * 1 is v, so undamped bodies are left alone.
+    for (let i = 0; i !== N; i++) {
+      const bi = bodies[i];
+      if (bi.type & DYNAMIC) {
+        if (bi.linearDamping !== 0) bi.velocity.scale(Math.pow(1.0 - bi.linearDamping, dt), bi.velocity);
+        if (bi.angularDamping !== 0) {
+          bi.angularVelocity.scale(Math.pow(1.0 - bi.angularDamping, dt), bi.angularVelocity);
+        }
+      }
+    }
+    world.dispatchEvent(preStepEvent);
+
+    const quatNormalize = world.stepnumber % (world.quatNormalizeSkip + 1) === 0;
+    const quatNormalizeFast = world.quatNormalizeFast;
+    for (let i = 0; i !== N; i++) bodies[i].integrate(dt, quatNormalize, quatNormalizeFast);
+    for (let i = 0; i !== N; i++) {
+      const b = bodies[i];
+      b.force.set(0, 0, 0);
+      b.torque.set(0, 0, 0);
+    }
+    world.broadphase.dirty = true;
+    world.stepnumber += 1;
+    world.dispatchEvent(postStepEvent);
+
+    let hasActiveBodies = true;
+    if (world.allowSleep) {
+      hasActiveBodies = false;
+      for (let i = 0; i !== N; i++) {
+        const bi = bodies[i];
+        bi.sleepTick(world.time);
+        if (bi.sleepState !== Body.SLEEPING) hasActiveBodies = true;
+      }
+    }
+    world.hasActiveBodies = hasActiveBodies;
+  }
+
+  /** Narrowphase.getContacts, with the pairs that cannot touch left out (see the file comment). */
+  private getContacts(result: ContactEquation[], frictionResult: FrictionEquation[]): void {
+    const world = this.world;
+    const np = world.narrowphase;
+    const state = np as unknown as NarrowphaseState;
+    state.contactPointPool = this.oldContacts;
+    state.frictionEquationPool = this.frictionPool;
+    state.result = result;
+    state.frictionResult = frictionResult;
+    const resolvers = np as unknown as Record<number, Resolver | undefined>;
+    const { qi, qj, xi, xj } = this;
+    const p1 = this.p1;
+    const p2 = this.p2;
+    for (let k = 0, N = p1.length; k !== N; k++) {
+      const bi = p1[k];
+      const bj = p2[k];
+      let bodyContactMaterial = null;
+      if (bi.material && bj.material) {
+        bodyContactMaterial = world.getContactMaterial(bi.material, bj.material) || null;
+      }
+      const justTest = Boolean(
+        (bi.type & Body.KINEMATIC && bj.type & Body.STATIC) ||
+        (bi.type & Body.STATIC && bj.type & Body.KINEMATIC) ||
+        (bi.type & Body.KINEMATIC && bj.type & Body.KINEMATIC),
+      );
+      for (let i = 0; i < bi.shapes.length; i++) {
+        bi.quaternion.mult(bi.shapeOrientations[i], qi);
+        bi.quaternion.vmult(bi.shapeOffsets[i], xi);
+        xi.vadd(bi.position, xi);
+        const si = bi.shapes[i];
+        for (let j = 0; j < bj.shapes.length; j++) {
+          bj.quaternion.mult(bj.shapeOrientations[j], qj);
+          bj.quaternion.vmult(bj.shapeOffsets[j], xj);
+          xj.vadd(bj.position, xj);
+          const sj = bj.shapes[j];
+          if (!(
+            si.collisionFilterMask & sj.collisionFilterGroup &&
+            sj.collisionFilterMask & si.collisionFilterGroup
+          )) {
+            continue;
+          }
+          if (xi.distanceTo(xj) > si.boundingSphereRadius + sj.boundingSphereRadius) continue;
+          if (this.apart(si, xi, qi, sj, xj, qj)) continue;
+          let shapeContactMaterial = null;
+          if (si.material && sj.material) {
+            shapeContactMaterial = world.getContactMaterial(si.material, sj.material) || null;
+          }
+          state.currentContactMaterial =
+            shapeContactMaterial || bodyContactMaterial || world.defaultContactMaterial;
+          const resolver = resolvers[si.type | sj.type];
+          if (resolver) {
+            let retval: boolean | void = false;
+            if (si.type < sj.type) {
+              retval = resolver.call(np, si, sj, xi, xj, qi, qj, bi, bj, si, sj, justTest);
+            } else {
+              retval = resolver.call(np, sj, si, xj, xi, qj, qi, bj, bi, si, sj, justTest);
+            }
+            if (retval && justTest) {
+              world.shapeOverlapKeeper.set(si.id, sj.id);
+              world.bodyOverlapKeeper.set(bi.id, bj.id);
+            }
+          }
+        }
+      }
+    }
+  }
+
+  /**
+   * Whether a sphere or box and an axis-aligned box are further apart than SEPARATION_MARGIN along
+   * a world axis (then cannon's resolver finds no contact). Other shapes: false, never skipped.
+   */
+  private apart(si: Shape, xi: Vec3, qi: Quaternion, sj: Shape, xj: Vec3, qj: Quaternion): boolean {
+    if (sj instanceof Box && isAxisAligned(qj)) return this.apartFromAlignedBox(si, xi, qi, sj, xj);
+    if (si instanceof Box && isAxisAligned(qi)) return this.apartFromAlignedBox(sj, xj, qj, si, xi);
+    return false;
+  }
+
+  private apartFromAlignedBox(s: Shape, x: Vec3, q: Quaternion, box: Box, c: Vec3): boolean {
+    const e = this.extent;
+    if (s instanceof Sphere) {
+      e.set(s.radius, s.radius, s.radius);
+    } else if (s instanceof Box) {
+      // |R| h: the half extents of the rotated box's world bounding box
+      const { x: qx, y: qy, z: qz, w: qw } = q;
+      const h = s.halfExtents;
+      const r00 = 1 - 2 * (qy * qy + qz * qz);
+      const r01 = 2 * (qx * qy - qw * qz);
+      const r02 = 2 * (qx * qz + qw * qy);
+      const r10 = 2 * (qx * qy + qw * qz);
+      const r11 = 1 - 2 * (qx * qx + qz * qz);
+      const r12 = 2 * (qy * qz - qw * qx);
+      const r20 = 2 * (qx * qz - qw * qy);
+      const r21 = 2 * (qy * qz + qw * qx);
+      const r22 = 1 - 2 * (qx * qx + qy * qy);
+      e.set(
+        Math.abs(r00) * h.x + Math.abs(r01) * h.y + Math.abs(r02) * h.z,
+        Math.abs(r10) * h.x + Math.abs(r11) * h.y + Math.abs(r12) * h.z,
+        Math.abs(r20) * h.x + Math.abs(r21) * h.y + Math.abs(r22) * h.z,
+      );
+    } else {
+      return false;
+    }
+    const b = box.halfExtents;
+    return (
+      Math.abs(x.x - c.x) > e.x + b.x + SEPARATION_MARGIN ||
+      Math.abs(x.y - c.y) > e.y + b.y + SEPARATION_MARGIN ||
+      Math.abs(x.z - c.z) > e.z + b.z + SEPARATION_MARGIN
+    );
+  }
+}
+
+/** The identity rotation (either sign of w): a box's faces are then the world axes exactly. */
+function isAxisAligned(q: Quaternion): boolean {
+  return q.x === 0 && q.y === 0 && q.z === 0;
+}
