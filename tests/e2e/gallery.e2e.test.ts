@@ -37,6 +37,19 @@ describe('the gallery in a browser', () => {
     await list.waitFor();
     recordMeasurement('galleryOpenMs', Date.now() - opening);
 
+    // keyboard: the first dive has the focus, the arrows move between the dives, Escape closes
+    expect(await page.evaluate(() => document.activeElement?.closest('li')?.dataset.code)).toBe(
+      manifest.dives[0].code,
+    );
+    await page.keyboard.press('ArrowDown');
+    expect(await page.evaluate(() => document.activeElement?.closest('li')?.dataset.code)).toBe(
+      manifest.dives[1].code,
+    );
+    await page.keyboard.press('Escape');
+    await dialog.waitFor({ state: 'hidden' });
+    await page.getByRole('button', { name: 'Gallery', exact: true }).click();
+    await list.waitFor();
+
     // every manifest entry, in order, with its number, name, DD and a thumbnail of its poses
     const rows = list.getByRole('listitem');
     expect(await rows.count()).toBe(manifest.dives.length);
@@ -66,17 +79,7 @@ describe('the gallery in a browser', () => {
     await expect.poll(() => row105B.getByRole('status').textContent()).toBe('copied');
     expect(await page.evaluate(() => navigator.clipboard.readText())).toBe(`${url}?demo=105b`);
 
-    // keyboard: the arrows move between the dives, Escape closes
-    await rows.nth(0).locator('.gallery-pick').focus();
-    await page.keyboard.press('ArrowDown');
-    expect(await page.evaluate(() => document.activeElement?.closest('li')?.dataset.code)).toBe(
-      manifest.dives[1].code,
-    );
-    await page.keyboard.press('Escape');
-    await dialog.waitFor({ state: 'hidden' });
-
     // one click on 105B: opened through the opener, resimulated and played from the start
-    await page.getByRole('button', { name: 'Gallery', exact: true }).click();
     await list.getByRole('button', { name: /^105B forward 2½ somersaults pike, DD 2\.6, 5 m/ }).click();
     await dialog.waitFor({ state: 'hidden' });
     await expect

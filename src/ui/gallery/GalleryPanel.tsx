@@ -107,6 +107,11 @@ export function GalleryPanel({ onClose }: { onClose: () => void }) {
     };
   }, []);
 
+  // once the dives are listed, the keyboard starts on the first one (Enter opens it, arrows move)
+  useEffect(() => {
+    list.current?.querySelector<HTMLButtonElement>('.gallery-pick')?.focus();
+  }, [manifest]);
+
   const pick = async (dive: GalleryEntry) => {
     dialog.current?.close();
     // through the opener: the motion on the timeline goes to Recent first
