@@ -12,6 +12,7 @@ import { useOffline, useRefiner } from './driverContext';
 import { secondsText } from './timelineMath';
 import { TimelineTrack } from './TimelineTrack';
 import { ShareButton } from './ShareButton';
+import { OptimizerPanel } from './optimizer/OptimizerPanel';
 
 export function Timeline({ minimal = false }: { minimal?: boolean }) {
   const refiner = useRefiner();
@@ -107,6 +108,7 @@ export function Timeline({ minimal = false }: { minimal?: boolean }) {
         </p>
       )}
       <TimelineTrack readOnly={minimal} />
+      {!minimal && <OptimizerPanel />}
     </section>
   );
 }

@@ -1,0 +1,51 @@
+/**
+ * The optimizer panel's words and numbers: a parameter's value in its units, the entry cost C in
+ * rad² with the RMS angle from vertical it amounts to, and the timing window (how forgiving the
+ * timing is) in a sentence.
+ */
+import { WINDOW_TOLERANCE, type OptimizeResult, type Parameter } from '../../analysis/optimize';
+
+export const PARAMETER_NAMES: Readonly<Record<Parameter, string>> = {
+  t: 'time',
+  x: 'x on the pad',
+  y: 'y on the pad',
+};
+
+/** The default half-width of the sampled range: s for t, pad units for x and y (as optimizeEvent). */
+export const defaultRange = (p: Parameter): number => (p === 't' ? 0.15 : 0.5);
+/** The largest half-width the panel accepts. */
+export const maxRange = (p: Parameter): number => (p === 't' ? 2 : 1);
+
+export const DEFAULT_SAMPLES = 21;
+export const MIN_SAMPLES = 3;
+export const MAX_SAMPLES = 201;
+
+const DEG = 180 / Math.PI;
+
+export const valueText = (p: Parameter, v: number): string =>
+  p === 't' ? `${v.toFixed(3)} s` : `${p} ${v.toFixed(3)}`;
+
+/** C in rad² and the RMS angle from vertical it is (C is a mean of squared angles). */
+export const costText = (cost: number): string =>
+  `${cost < 0.1 ? cost.toFixed(4) : cost.toFixed(3)} rad² (${(Math.sqrt(cost) * DEG).toFixed(1)}° RMS)`;
+
+/** The tolerance of the window in words: the cost within (5°)² of the best. */
+export const TOLERANCE_WORDS = `within (${Math.round(WINDOW_TOLERANCE * DEG)}°)² of the best cost`;
+
+/** The timing window as a sentence, e.g. "window 0.832–0.901 s: 69 ms within (5°)² of the best cost". */
+export function windowText(r: Pick<OptimizeResult, 'parameter' | 'window' | 'samples'>): string {
+  const { from, to } = r.window;
+  const values = r.samples.map((s) => s.value);
+  const lo = Math.min(...values);
+  const hi = Math.max(...values);
+  const spacing = values.length > 1 ? (hi - lo) / (values.length - 1) : 0;
+  const t = r.parameter === 't';
+  const width = t ? `${Math.round((to - from) * 1000)} ms` : `${(to - from).toFixed(3)} wide`;
+  const edge =
+    from <= lo || to >= hi ? ' (it reaches the edge of the sampled range: it may be wider still)' : '';
+  if (to - from <= 0) {
+    const gap = t ? `${Math.round(spacing * 1000)} ms` : spacing.toFixed(3);
+    return `window: only the sample at ${valueText(r.parameter, from)} is ${TOLERANCE_WORDS}: the timing is narrower than the ${gap} between samples${edge}`;
+  }
+  return `window ${t ? `${from.toFixed(3)}–${to.toFixed(3)} s` : `${r.parameter} ${from.toFixed(3)}–${to.toFixed(3)}`}: ${width} ${TOLERANCE_WORDS}${edge}`;
+}

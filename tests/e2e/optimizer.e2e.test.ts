@@ -1,0 +1,121 @@
+/**
+ * The optimizer in headless Chromium: the shipped 105B (5 m) opened by ?demo=105b, its last event
+ * (the straight extension) moved 100 ms late by keyboard, which over-rotates the entry; the
+ * optimizer run on its time shows a progress bar, then the plot of the entry cost with the timing
+ * window; Apply makes the best time one edit (the entry angle in the result card comes back near
+ * vertical) and Ctrl+Z restores the late time and its entry. A second run cancelled leaves the
+ * motion as it was. (101A's entry angle and its entry cost C disagree on which way is better, so
+ * the dive whose late extension is a plain fault is the 105B.)
+ */
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import type { Page } from 'playwright-core';
+import { launchChromium, type Browser } from './browser';
+import { openApp, waitForRecording } from './appPage';
+import { recordMeasurement, RESULTS_DIR } from './measurements';
+
+const url = inject('appUrl');
+let browser: Browser;
+
+beforeAll(async () => {
+  browser = await launchChromium();
+});
+afterAll(async () => {
+  await browser?.close();
+});
+
+const lastTime = (page: Page) =>
+  page.evaluate(() => {
+    const events = window.__ap!.offline().history.present;
+    return events[events.length - 1].t;
+  });
+
+/** The entry angle as the result card shows it (whole degrees). */
+async function cardEntryAngle(page: Page): Promise<number> {
+  const card = page.getByRole('region', { name: 'result' });
+  const text = await card
+    .locator('dt', { hasText: 'entry angle' })
+    .locator('xpath=following-sibling::dd')
+    .textContent();
+  const degrees = Number(text?.replace('°', ''));
+  expect(Number.isFinite(degrees)).toBe(true);
+  return degrees;
+}
+
+describe('the optimizer in a browser', () => {
+  it('brings a late extension back with one undoable edit', async () => {
+    const { page, problems } = await openApp(browser.context, `${url}?demo=105b`, 1280, 800);
+    await waitForRecording(page);
+    const timeline = page.getByRole('region', { name: 'timeline' });
+    const original = await cardEntryAngle(page);
+    expect(original).toBeLessThan(10);
+
+    // the extension 100 ms late (Shift+arrow): the diver over-rotates into the water
+    await timeline.getByRole('button', { name: 'straight extend at 2.216 s' }).focus();
+    await page.keyboard.press('Shift+ArrowRight');
+    await waitForRecording(page);
+    expect(await lastTime(page)).toBe(2.316);
+    const late = await cardEntryAngle(page);
+    expect(late).toBeGreaterThan(30);
+
+    await page.getByText('Optimize the selected event').click();
+    const settings = page.getByRole('form', { name: 'optimizer settings' });
+    await expect.poll(() => settings.getByText(/event 5: straight extend at 2\.316 s/).count()).toBe(1);
+    expect(await settings.getByLabel('samples').inputValue()).toBe('21');
+    expect(await settings.getByLabel(/range/).inputValue()).toBe('0.15');
+    const started = Date.now();
+    await settings.getByRole('button', { name: 'Run' }).click();
+
+    // the progress bar counts the finished simulations
+    const bar = page.getByRole('progressbar', { name: 'optimization progress' });
+    await expect
+      .poll(async () => Number(await bar.getAttribute('aria-valuenow')), { timeout: 60_000 })
+      .toBeGreaterThan(0);
+    expect(Number(await bar.getAttribute('aria-valuemax'))).toBeGreaterThanOrEqual(21);
+    await expect.poll(() => settings.getByRole('button', { name: 'Cancel' }).isEnabled()).toBe(true);
+
+    const result = page.getByTestId('optimizer-result');
+    await result.waitFor({ timeout: 120_000 });
+    const wallMs = Date.now() - started;
+    expect(await bar.count()).toBe(0);
+    expect(await page.getByTestId('optimizer-plot').locator('circle.optimizer-sample').count()).toBe(21);
+    expect(await page.getByTestId('optimizer-window').count()).toBe(1);
+    expect(await page.getByTestId('optimizer-best').count()).toBe(1);
+    const windowText = (await page.getByTestId('optimizer-window-text').textContent())!;
+    expect(windowText).toMatch(/window.*2\.\d{3}.*within \(5°\)² of the best cost/);
+    expect(await page.getByTestId('optimizer-before').textContent()).toMatch(/^2\.316 s: C \d/);
+    const after = (await page.getByTestId('optimizer-after').textContent())!;
+    const best = Number(after.match(/^(\d\.\d{3}) s/)![1]);
+    expect(best).toBeLessThan(2.316);
+    expect(best).toBeGreaterThanOrEqual(2.166);
+    recordMeasurement('optimizer', { wallMs, best, window: windowText });
+    await page.screenshot({ path: `${RESULTS_DIR}/optimizer.png` });
+
+    // Apply: one edit, resimulated; the entry is clean again
+    const pastBefore = await page.evaluate(() => window.__ap!.offline().history.past.length);
+    await result.getByRole('button', { name: /^Apply/ }).click();
+    await waitForRecording(page);
+    expect(await lastTime(page)).toBe(best);
+    expect(await page.evaluate(() => window.__ap!.offline().history.past.length)).toBe(pastBefore + 1);
+    await expect.poll(() => cardEntryAngle(page)).toBeLessThan(10);
+    expect(await cardEntryAngle(page)).toBeLessThan(late);
+    await expect.poll(() => result.getByText(/Applied as one edit/).count()).toBe(1);
+
+    // Ctrl+Z: the late time and its entry come back
+    await page.locator('body').click({ position: { x: 5, y: 5 } });
+    await page.keyboard.press('Control+z');
+    await waitForRecording(page);
+    expect(await lastTime(page)).toBe(2.316);
+    expect(await cardEntryAngle(page)).toBe(late);
+
+    // a run cancelled midway changes nothing
+    const events = await page.evaluate(() => window.__ap!.offline().history.present);
+    await settings.getByRole('button', { name: 'Run' }).click();
+    await expect.poll(() => bar.count(), { timeout: 30_000 }).toBe(1);
+    await settings.getByRole('button', { name: 'Cancel' }).click();
+    await expect.poll(() => page.getByText('Cancelled: the motion is as it was.').count()).toBe(1);
+    expect(await page.evaluate(() => window.__ap!.offline().history.present)).toEqual(events);
+    expect(await cardEntryAngle(page)).toBe(late);
+    expect(problems).toEqual([]);
+    await page.close();
+  });
+});
