@@ -1,9 +1,11 @@
 /**
  * The result card at the end of a dive: the recognized dive number and name, DD, entry angle,
- * flight time, and in words what went wrong on a bad entry.
+ * flight time, and in words what went wrong on a bad entry; while a motion is refined, the
+ * previous take's outcome beside this one (TakeComparison).
  */
 import { useDriver, useSession } from './driverContext';
 import { entryFaults } from './entryVerdict';
+import { TakeComparison } from './TakeComparison';
 
 const fixed = (v: number | null, digits: number, unit: string) =>
   v === null ? '–' : `${v.toFixed(digits)} ${unit}`;
@@ -56,6 +58,7 @@ export function ResultCard() {
           {faults.length === 0 && report.problem && <li>{report.problem}</li>}
         </ul>
       )}
+      <TakeComparison />
       <button type="button" className="primary" onClick={() => void driver.restart()}>
         Dive again
       </button>

@@ -2,12 +2,15 @@
  * The 3D view's frame loop: every animation frame it advances the shown simulated time, samples
  * the driver's frame buffer there (interpolating between the worker's 8 ms frames at the
  * display's rate), poses the diver and draws. It reads the store with getState/subscribe, never
- * through React; a splash starts when the shown time reaches the water entry. It draws only when
+ * through React; a splash starts when the shown time reaches the water entry. Offline, the previous
+ * take (if kept and wanted) is posed at the same time beside it as a ghost, its last frame held
+ * once its recording is over. It draws only when
  * something changed (the pose, the camera, a splash, the size), paced so a slow renderer leaves
  * the page and the worker time to run.
  */
-import { createDiveScene, PlaybackClock, type DiveScene } from '../view';
+import { createDiveScene, FrameBuffer, PlaybackClock, type DiveScene } from '../view';
 import type { SessionStore } from '../state/sessionStore';
+import { showsPrevious, type Take } from '../state/previousTake';
 import { FirstFrameGate } from './firstFrameGate';
 import { FramePacer } from './framePacing';
 import type { OnlineSessionDriver } from './onlineSession';
@@ -38,6 +41,11 @@ export class DiveRenderLoop {
   /** performance.now() of the last frame drawn, until the next animation frame measures it */
   private drawnAt: number | null = null;
   private readonly offs: (() => void)[] = [];
+  /** the previous take drawn as the ghost, its frames, and the diver generation its model is for */
+  private ghostTake: Take | null = null;
+  private ghostFrames: FrameBuffer | null = null;
+  private ghostPose: Float32Array | null = null;
+  private ghostGeneration = -1;
 
   constructor(
     canvas: HTMLCanvasElement,
@@ -56,6 +64,7 @@ export class DiveRenderLoop {
         this.dirty = true;
       }),
       refiner.store.subscribe(() => (this.dirty = true)),
+      refiner.takes.subscribe(() => (this.dirty = true)),
     );
     // forced colours and "more contrast" do not restyle a WebGL canvas: the scene switches its own
     const contrast = matchMedia('(forced-colors: active), (prefers-contrast: more)');
@@ -115,6 +124,7 @@ export class DiveRenderLoop {
       this.revision = this.refiner.revision;
       this.dirty = true;
     }
+    this.followGhost(offline);
     const entry = driver.entryWatch?.entry;
     // scrubbed back before the entry: the splash can come again
     if (entry && this.splashedAt !== null && t < entry.time) this.splashedAt = null;
@@ -139,6 +149,9 @@ export class DiveRenderLoop {
       t !== this.shownTime || this.dirty || splashing || camera === 'orbit' || camera === 'follow';
     if (changed && this.pacer.due(now)) {
       if (this.pose && frames.sample(t, this.pose)) scene.setPose(this.pose);
+      // the same time in the previous take (its last frame after its end)
+      if (this.ghostFrames && this.ghostPose && this.ghostFrames.sample(t, this.ghostPose))
+        scene.setGhostPose(this.ghostPose);
       scene.render();
       this.gate.drawn(now);
       this.drawnAt = now;
@@ -146,6 +159,41 @@ export class DiveRenderLoop {
       this.dirty = false;
     }
   };
+
+  /**
+   * The ghost to draw: the previous take while a recording is replayed offline, if the user wants
+   * it and it is of this diver on the platform shown; its frames are loaded once per take.
+   */
+  private followGhost(offline: boolean): void {
+    const { driver, scene } = this;
+    const takes = this.refiner.takes.getState();
+    const previous = takes.previous;
+    const wanted =
+      offline &&
+      showsPrevious(takes) &&
+      previous !== null &&
+      previous.platform === scene.platform &&
+      !!driver.geometry &&
+      previous.recording.bodies === driver.geometry.length
+        ? previous
+        : null;
+    if (wanted === this.ghostTake && (!wanted || this.ghostGeneration === driver.generation)) return;
+    this.ghostTake = wanted;
+    this.dirty = true;
+    if (!wanted || !driver.geometry) {
+      this.ghostFrames = null;
+      scene.setGhostPose(null);
+      return;
+    }
+    if (this.ghostGeneration !== driver.generation) {
+      scene.setGhost(driver.geometry);
+      this.ghostGeneration = driver.generation;
+    }
+    const { states, interval, frameCount, bodies } = wanted.recording;
+    this.ghostFrames = new FrameBuffer(bodies, frameCount * interval, interval);
+    this.ghostFrames.push(0, interval, frameCount, states);
+    this.ghostPose = new Float32Array(this.ghostFrames.frameSize);
+  }
 
   dispose(): void {
     cancelAnimationFrame(this.frameRequest);

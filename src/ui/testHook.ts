@@ -4,6 +4,7 @@
  *   __ap.stepTo(t)  pauses the dive and advances it to simulated time t (s), exactly, resolving
  *                   with the live numbers there; a press on a pad then applies at t;
  *   __ap.state()    the store's current state; __ap.offline() the offline refinement's.
+ *   __ap.takes()    the previous and current takes; __ap.ghost() the previous take's ghost as drawn.
  * It changes nothing by itself; normal use never touches it.
  */
 import type { LiveStats } from '../worker/protocol';
@@ -12,6 +13,9 @@ import type { OnlineSessionDriver } from './onlineSession';
 import type { OfflineRefiner } from './offlineRefiner';
 import type { OfflineState } from '../state/offlineStore';
 import type { MotionOpener } from './motionOpener';
+import { ghostProbe, type GhostProbe } from '../view/ghost';
+import type { DiveRenderLoop } from './renderLoop';
+import type { TakesState } from '../state/previousTake';
 
 export interface TestHook {
   readonly driver: OnlineSessionDriver;
@@ -26,6 +30,10 @@ export interface TestHook {
   stepTo(t: number): Promise<LiveStats | null>;
   /** ms after navigation when the palette could first be pressed */
   readyAt: number | null;
+  /** the previous and current takes (src/state/previousTake.ts) */
+  takes(): TakesState;
+  /** the ghost of the previous take and the diver as drawn, null before the 3D view is built */
+  ghost(): GhostProbe | null;
 }
 
 declare global {
@@ -60,6 +68,12 @@ export function installTestHook(
       return ms > 0 ? driver.step(ms) : stopped;
     },
     readyAt: null,
+    takes: () => refiner.takes.getState(),
+    ghost() {
+      // the mounted view is the render loop (the driver types it by its time only)
+      const view = driver.view as DiveRenderLoop | null;
+      return view ? ghostProbe(view.scene.scene) : null;
+    },
   };
   const off = driver.store.subscribe((s) => {
     if (s.status === 'ready' && hook.readyAt === null) {

@@ -4,7 +4,8 @@
  * edges, spheres) in the link's own frame. A foot, which collides through small sole spheres only,
  * is drawn as one box round them. The head carries goggles and a nose towards its +z, so the
  * face's direction shows. Each link has its own colour (palette), with an optional silhouette.
- * Metres; no physics here: the model only shows the states it is given.
+ * A ghost (the previous take, src/view/ghost.ts) is the same model in one light colour, translucent,
+ * without silhouette or shadows. Metres; no physics here: the model only shows the states it is given.
  */
 import {
   BackSide,
@@ -83,6 +84,14 @@ export function drawnVolume(shapes: readonly DrawnShape[]): number {
   );
 }
 
+/** A translucent diver of one colour with a faint silhouette: casts and takes no shadow, writes no depth. */
+export interface GhostLook {
+  /** sRGB hex */
+  readonly color: number;
+  /** in (0, 1) */
+  readonly opacity: number;
+}
+
 interface DrawnLink {
   readonly name: string;
   readonly group: Group;
@@ -110,6 +119,8 @@ export class DiverModel {
     readonly geometry: readonly LinkGeometry[],
     palette: Palette,
     masses?: readonly number[],
+    /** drawn as a ghost (default: the solid, coloured diver) */
+    private readonly ghost?: GhostLook,
   ) {
     if (masses && masses.length !== geometry.length)
       throw new RangeError(`${masses.length} masses for ${geometry.length} links`);
@@ -126,7 +137,29 @@ export class DiverModel {
       this.links.push({ name: link.name, group, material, weight: masses ? masses[i] : drawnVolume(shapes) });
     }
     this.totalWeight = this.links.reduce((s, l) => s + l.weight, 0);
+    if (ghost) this.makeGhost(ghost);
     this.setPalette(palette);
+  }
+
+  /**
+   * Translucent: transparent materials that write no depth (the ghost never hides the diver or the
+   * venue behind it), no shadows. The silhouette shells are drawn first (render order 1, the fill
+   * 2), as translucent as the fill: over them the fill covers all but a dark rim, which keeps a
+   * light ghost readable against a light sky or a grey tower. Both come after the water (0), which
+   * writes depth: a ghost below the surface is hidden, as the water hides the diver's colours.
+   */
+  private makeGhost(look: GhostLook): void {
+    for (const m of [...this.links.map((l) => l.material), this.faceMaterial, this.outlineMaterial]) {
+      m.transparent = true;
+      m.opacity = look.opacity;
+      m.depthWrite = false;
+    }
+    this.root.traverse((o) => {
+      o.castShadow = false;
+      o.receiveShadow = false;
+      o.renderOrder = 2;
+    });
+    for (const outline of this.outlines) outline.renderOrder = 1;
   }
 
   /** Numbers in one frame. */
@@ -167,11 +200,13 @@ export class DiverModel {
   }
 
   setPalette(palette: Palette): void {
-    for (const link of this.links) link.material.color.setHex(linkColor(palette, link.name));
+    for (const link of this.links)
+      link.material.color.setHex(this.ghost ? this.ghost.color : linkColor(palette, link.name));
     this.faceMaterial.color.setHex(palette.face);
     this.outlineMaterial.color.setHex(palette.outline);
-    this.outlineMaterial.opacity = palette.outlineOpacity;
-    this.outlineMaterial.transparent = palette.outlineOpacity < 1;
+    // a ghost's silhouette is as translucent as the rest of it
+    this.outlineMaterial.opacity = this.ghost ? this.ghost.opacity : palette.outlineOpacity;
+    this.outlineMaterial.transparent = this.outlineMaterial.opacity < 1;
     for (const outline of this.outlines) outline.visible = palette.outlineOpacity > 0;
   }
 

@@ -1,9 +1,10 @@
 /**
  * The 3D view of a platform dive: the diving tower (the active platform exactly where the physics
  * has it, the other beside it), the pool, a sky, a sun with shadows and a sky-lit environment, the
- * diver drawn from the worker's link geometry and posed from its frames, four cameras and an
- * entry splash. Plain three.js, mounted on a canvas by the UI; the render loop calls setPose and
- * render directly (never through React state). Metres and seconds; world frame y up, the water
+ * diver drawn from the worker's link geometry and posed from its frames, the previous take's
+ * diver as a translucent ghost beside it (src/view/ghost.ts), four cameras and an entry splash.
+ * Plain three.js, mounted on a canvas by the UI; the render loop calls setPose and render
+ * directly (never through React state). Metres and seconds; world frame y up, the water
  * surface y = 0, the platform's front edge at z = 0, the water towards +z, x the diver's left.
  */
 import {
@@ -30,6 +31,7 @@ import {
   type Framing,
 } from './cameraFraming';
 import { DiverModel } from './diverModel';
+import { GhostDiver } from './ghost';
 import { createLights } from './lights';
 import { OrbitControl } from './orbitControl';
 import { createPool } from './pool';
@@ -57,6 +59,10 @@ export interface DiveScene {
   setDiver(geometry: readonly LinkGeometry[], masses?: readonly number[]): void;
   /** Places every link from the frame starting at states[offset] (bodies * 7 numbers). */
   setPose(states: ArrayLike<number>, offset?: number): void;
+  /** The previous take's diver (its links, in frame order), drawn as a ghost; null removes it. */
+  setGhost(geometry: readonly LinkGeometry[] | null): void;
+  /** Poses the ghost from a frame (as setPose), or hides it (null). */
+  setGhostPose(states: ArrayLike<number> | null, offset?: number): void;
   setCamera(preset: CameraPreset): void;
   /** Moves the active platform (and the tower round it) to the other height. */
   setPlatform(platform: 5 | 10): void;
@@ -120,6 +126,7 @@ export function createDiveScene(canvas: HTMLCanvasElement, options: DiveSceneOpt
 
   let palette: Palette = PALETTE;
   let diver: DiverModel | null = null;
+  let ghost: GhostDiver | null = null;
 
   const applyPalette = (): void => {
     sky.setPalette(palette);
@@ -128,6 +135,7 @@ export function createDiveScene(canvas: HTMLCanvasElement, options: DiveSceneOpt
     tower.setPalette(palette);
     splash.setPalette(palette);
     diver?.setPalette(palette);
+    ghost?.setPalette(palette);
     fog.color.setHex(palette.skyGround);
     scene.environmentIntensity = palette.environmentIntensity;
     environment?.dispose();
@@ -208,6 +216,14 @@ export function createDiveScene(canvas: HTMLCanvasElement, options: DiveSceneOpt
     setPose(states, offset = 0) {
       diver?.setPose(states, offset);
     },
+    setGhost(geometry) {
+      ghost?.dispose();
+      ghost = geometry ? new GhostDiver(geometry, palette) : null;
+      if (ghost) scene.add(ghost.root);
+    },
+    setGhostPose(states, offset = 0) {
+      ghost?.setPose(states, offset);
+    },
     setCamera,
     setPlatform(next) {
       if (next === platform) return;
@@ -252,6 +268,7 @@ export function createDiveScene(canvas: HTMLCanvasElement, options: DiveSceneOpt
       disposed = true;
       orbit.detach();
       diver?.dispose();
+      ghost?.dispose();
       tower.dispose();
       pool.dispose();
       sky.dispose();

@@ -1,0 +1,135 @@
+/**
+ * "What if" in headless Chromium: the 105B demo opened, its pike moved 100 ms later by keyboard
+ * (what if it began later?); once resimulated, the previous take is drawn as a translucent ghost
+ * beside the diver at the same cursor time (set off along x, another pose after the change), the
+ * result card names both outcomes, a screenshot is kept, "Show previous take" hides and shows the
+ * ghost, and opening another demo leaves no previous take. No console errors.
+ */
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import type { Page } from 'playwright-core';
+import { launchChromium, type Browser } from './browser';
+import { expectSceneDrawn, openApp, waitForRecording, waitForView } from './appPage';
+import { RESULTS_DIR } from './measurements';
+import { GHOST_OFFSET_X } from '../../src/view/ghost';
+
+const url = inject('appUrl');
+let browser: Browser;
+
+beforeAll(async () => {
+  browser = await launchChromium();
+});
+afterAll(async () => {
+  await browser?.close();
+});
+
+const ghost = (page: Page) => page.evaluate(() => window.__ap!.ghost());
+const report = (page: Page) =>
+  page.evaluate(() => {
+    const r = window.__ap!.state().report!;
+    return { code: r.code, entryAngle: r.entryAngle, hash: r.trajectoryHash };
+  });
+/** the angle (rad) between two unit quaternions */
+const angleBetween = (a: readonly number[], b: readonly number[]) =>
+  2 * Math.acos(Math.min(1, Math.abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3])));
+
+describe('the previous take as a ghost', () => {
+  it('an edit keeps the take before it: ghost beside the diver, both outcomes, the switch', async () => {
+    const { page, problems } = await openApp(browser.context, `${url}?demo=105b`, 1280, 800);
+    await waitForView(page);
+    await waitForRecording(page);
+    const first = await report(page);
+    expect(first.code).toBe('105B');
+    // one take only: no ghost, nothing to compare
+    expect(await page.evaluate(() => window.__ap!.takes().previous)).toBeNull();
+    expect((await ghost(page))?.visible ?? false).toBe(false);
+    await expect.poll(() => page.getByTestId('take-comparison').count()).toBe(0);
+
+    // the pike 100 ms later, by keyboard; the worker resimulates
+    const timeline = page.getByRole('region', { name: 'timeline' });
+    await timeline.getByRole('button', { name: /^pike at / }).focus();
+    await page.keyboard.press('Shift+ArrowRight');
+    await page.waitForFunction(() => window.__ap!.offline().history.past.length === 1);
+    await waitForRecording(page);
+    const now = await report(page);
+    expect(now.hash).not.toBe(first.hash);
+    const takes = await page.evaluate(() => {
+      const t = window.__ap!.takes();
+      return { previous: t.previous?.report.trajectoryHash, current: t.current?.report.trajectoryHash };
+    });
+    expect(takes).toEqual({ previous: first.hash, current: now.hash });
+
+    // the cursor half a second after the moved pike: both takes high in the air, parted
+    const t = await page.evaluate(() => {
+      const pike = window.__ap!.offline().history.present.find((e) => e.action === 'pike')!;
+      return Math.round((pike.t + 0.5) * 1000) / 1000;
+    });
+    await page.evaluate((c) => window.__ap!.refiner.seek(c), t);
+    await page.waitForFunction((c) => Math.abs(window.__ap!.driver.view!.time - c) < 1e-9, t);
+    await expect.poll(async () => (await ghost(page))?.visible).toBe(true);
+    const g = (await ghost(page))!;
+    expect(g.labelVisible).toBe(true);
+    expect(g.opacity).toBeCloseTo(0.35, 5);
+    expect(g.ghostPelvis).not.toBeNull();
+    expect(g.diverPelvis).not.toBeNull();
+    // beside the diver along x; the two takes part after the extension: another place and pose
+    const dx = g.ghostPelvis![0] - g.diverPelvis![0];
+    const apart = Math.hypot(
+      dx - GHOST_OFFSET_X,
+      g.ghostPelvis![1] - g.diverPelvis![1],
+      g.ghostPelvis![2] - g.diverPelvis![2],
+    );
+    const turned = angleBetween(g.ghostPelvisQuaternion!, g.diverPelvisQuaternion!);
+    expect(Math.abs(dx)).toBeGreaterThan(1);
+    expect(apart + turned).toBeGreaterThan(0.05);
+
+    // at the start the two takes are the same motion: the same pose, only set off along x
+    await page.evaluate(() => window.__ap!.refiner.seek(0.3));
+    await page.waitForFunction(() => Math.abs(window.__ap!.driver.view!.time - 0.3) < 1e-9);
+    const early = (await ghost(page))!;
+    expect(early.ghostPelvis![0] - early.diverPelvis![0]).toBeCloseTo(GHOST_OFFSET_X, 4);
+    expect(early.ghostPelvis![1]).toBeCloseTo(early.diverPelvis![1], 4);
+    expect(angleBetween(early.ghostPelvisQuaternion!, early.diverPelvisQuaternion!)).toBeLessThan(1e-3);
+
+    // both outcomes, named
+    const text = (await page.getByTestId('take-comparison').textContent())!;
+    const angle = (v: number | null) => (v === null ? 'no entry angle' : `entry ${v.toFixed(1)}°`);
+    expect(text).toContain(`previous: 105B, ${angle(first.entryAngle)} (`);
+    expect(text).toContain(`now: ${now.code}, ${angle(now.entryAngle)} (`);
+    expect(text).toMatch(/^previous: .+ · now: .+$/);
+
+    await page.evaluate((c) => window.__ap!.refiner.seek(c), t);
+    await page.waitForFunction((c) => Math.abs(window.__ap!.driver.view!.time - c) < 1e-9, t);
+    await page.screenshot({ path: `${RESULTS_DIR}/ghost-side.png` });
+    for (const camera of ['front', 'follow']) {
+      await page.getByRole('button', { name: camera, exact: true }).click();
+      await page.waitForTimeout(300);
+      await expectSceneDrawn(page, `${RESULTS_DIR}/ghost-${camera}.png`);
+    }
+
+    // the switch hides the ghost and the comparison, and brings them back
+    const show = page.getByRole('checkbox', { name: 'Show previous take' });
+    expect(await show.isChecked()).toBe(true);
+    await show.uncheck();
+    await expect.poll(async () => (await ghost(page))?.visible).toBe(false);
+    expect(await page.getByTestId('take-comparison').count()).toBe(0);
+    await show.check();
+    await expect.poll(async () => (await ghost(page))?.visible).toBe(true);
+
+    // undo: the first take on screen again, the edited one is now the previous take
+    await page.keyboard.press('Control+z');
+    await waitForRecording(page);
+    await expect
+      .poll(() => page.evaluate(() => window.__ap!.takes().previous?.report.trajectoryHash))
+      .toBe(now.hash);
+    expect((await report(page)).hash).toBe(first.hash);
+
+    // another motion: nothing to compare with
+    await page.evaluate(() => window.__ap!.opener.openDemo('101a'));
+    await waitForRecording(page);
+    expect(await page.evaluate(() => window.__ap!.takes().previous)).toBeNull();
+    await expect.poll(async () => (await ghost(page))?.visible).toBe(false);
+    expect(await page.getByTestId('take-comparison').count()).toBe(0);
+    expect(problems).toEqual([]);
+    await page.close();
+  });
+});
