@@ -15,7 +15,8 @@
  * by a plain GSSolver. Measured on the standing diver: the iterations ~1.35x faster, a step ~1.08x
  * (V8 already inlines the Vec3 calls; Gauss-Seidel's serial data flow is what remains).
  */
-import { Body, Equation, GSSolver, Solver, World } from 'cannon-es';
+import { Body, ContactEquation, Equation, FrictionEquation, GSSolver, Solver, World } from 'cannon-es';
+import { AngularRow } from './rows';
 
 /** what GSSolver calls: the concrete equations' computeB(h), not the base class's (a, b, h) */
 type SolverEquation = Equation & { computeB(h: number): number };
@@ -36,6 +37,11 @@ const MIN = 23;
 const MAX = 24;
 const STRIDE = 25;
 
+// Row kinds (rowKind)
+const GENERAL = 0;
+const ANGULAR = 1;
+const AXIS = 2; // + 0, 1, 2: along x, y, z
+
 const baseGWlambda = Equation.prototype.computeGWlambda;
 const baseAddToWlambda = Equation.prototype.addToWlambda;
 
@@ -50,6 +56,10 @@ export class FlatGSSolver extends Solver {
   /** per equation: the offsets of bi's and bj's records in `velocities` */
   private slotA = new Int32Array(0);
   private slotB = new Int32Array(0);
+  /** per equation: how the iterations treat it (rowKind) */
+  private kinds = new Int32Array(0);
+  /** per body slot: invMass f and invI tau, as computeGiMf computes them */
+  private bodyTerms = new Float64Array(0);
   /** per body slot (world.bodies order, then extras): vlambda xyz, wlambda xyz */
   private velocities = new Float64Array(0);
   /** bodies in equations that are not in world.bodies: GSSolver neither resets nor applies them */
@@ -75,43 +85,93 @@ export class FlatGSSolver extends Solver {
     this.reserveEquations(neq);
     const rows = this.rows;
     const lambda = this.lambda;
-    for (let i = 0; i !== neq; i++) {
-      const c = equations[i];
-      const r = i * STRIDE;
-      lambda[i] = 0.0;
-      rows[r + BS] = c.computeB(h);
-      rows[r + INVC] = 1.0 / c.computeC();
-    }
-
-    // The Jacobians and body data as the iterations will see them (after every computeB).
+    const kinds = this.kinds;
     const extras = this.extras;
     extras.length = 0;
     const slotA = this.slotA;
     const slotB = this.slotB;
     for (let i = 0; i !== neq; i++) {
       const c = equations[i];
+      slotA[i] = this.slotOf(c.bi, bodies);
+      slotB[i] = this.slotOf(c.bj, bodies);
+    }
+    const nslots = nbodies + extras.length;
+    this.reserveBodies(nslots);
+
+    // What computeGiMf computes for each equation from its bodies, once per body: invMass f and
+    // invI tau, with the same operations (Vec3.scale, Mat3.vmult).
+    const F = this.bodyTerms;
+    for (let k = 0; k !== nslots; k++) {
+      const b = k < nbodies ? bodies[k] : extras[k - nbodies];
+      const o = 6 * k;
+      const m = b.invMassSolve;
+      const f = b.force;
+      F[o] = m * f.x;
+      F[o + 1] = m * f.y;
+      F[o + 2] = m * f.z;
+      const e = b.invInertiaWorldSolve.elements;
+      const t = b.torque;
+      const x = t.x;
+      const y = t.y;
+      const z = t.z;
+      F[o + 3] = e[0] * x + e[1] * y + e[2] * z;
+      F[o + 4] = e[3] * x + e[4] * y + e[5] * z;
+      F[o + 5] = e[6] * x + e[7] * y + e[8] * z;
+    }
+
+    // Each equation's B, 1/C and Jacobian as the iterations will see them. Equations of cannon's
+    // ContactEquation and FrictionEquation and our AngularRow are computed here exactly as their
+    // computeB/computeC do (same operations, same order); any other class through its own methods.
+    for (let i = 0; i !== neq; i++) {
+      const c = equations[i];
       const r = i * STRIDE;
+      lambda[i] = 0.0;
       const bi = c.bi;
       const bj = c.bj;
-      slotA[i] = 6 * this.slotOf(bi, bodies);
-      slotB[i] = 6 * this.slotOf(bj, bodies);
-      const GA = c.jacobianElementA;
-      const GB = c.jacobianElementB;
-      copy3(rows, r + SA, GA.spatial.x, GA.spatial.y, GA.spatial.z);
-      copy3(rows, r + RA, GA.rotational.x, GA.rotational.y, GA.rotational.z);
-      copy3(rows, r + SB, GB.spatial.x, GB.spatial.y, GB.spatial.z);
-      copy3(rows, r + RB, GB.rotational.x, GB.rotational.y, GB.rotational.z);
+      const fa = 6 * slotA[i];
+      const fb = 6 * slotB[i];
+      const ctor = c.constructor;
+      let B: number;
+      if (ctor === ContactEquation) {
+        B = this.contactB(c as unknown as ContactEquation, rows, r, F, fa, fb, h);
+      } else if (ctor === FrictionEquation) {
+        B = this.frictionB(c as unknown as FrictionEquation, rows, r, F, fa, fb, h);
+      } else if (ctor === AngularRow) {
+        B = angularB(c as unknown as AngularRow, rows, r, F, fa, fb, h);
+      } else {
+        B = c.computeB(h);
+        const GA = c.jacobianElementA;
+        const GB = c.jacobianElementB;
+        copy3(rows, r + SA, GA.spatial.x, GA.spatial.y, GA.spatial.z);
+        copy3(rows, r + RA, GA.rotational.x, GA.rotational.y, GA.rotational.z);
+        copy3(rows, r + SB, GB.spatial.x, GB.spatial.y, GB.spatial.z);
+        copy3(rows, r + RB, GB.rotational.x, GB.rotational.y, GB.rotational.z);
+      }
+      rows[r + BS] = B;
       vmult(rows, r + IA, bi.invInertiaWorldSolve.elements, rows, r + RA);
       vmult(rows, r + IB, bj.invInertiaWorldSolve.elements, rows, r + RB);
+      // computeC: computeGiMGt() + eps, where computeGiMGt dots invI * rotational (IA, IB above)
+      // with rotational
+      let C = bi.invMassSolve + bj.invMassSolve;
+      C +=
+        rows[r + IA] * rows[r + RA] +
+        rows[r + IA + 1] * rows[r + RA + 1] +
+        rows[r + IA + 2] * rows[r + RA + 2];
+      C +=
+        rows[r + IB] * rows[r + RB] +
+        rows[r + IB + 1] * rows[r + RB + 1] +
+        rows[r + IB + 2] * rows[r + RB + 2];
+      rows[r + INVC] = 1.0 / (C + c.eps);
       rows[r + MA] = bi.invMassSolve;
       rows[r + MB] = bj.invMassSolve;
       rows[r + EPS] = c.eps;
       rows[r + MIN] = c.minForce;
       rows[r + MAX] = c.maxForce;
+      kinds[i] = extras.length === 0 ? rowKind(rows, r) : GENERAL;
+      slotA[i] *= 6;
+      slotB[i] *= 6;
     }
 
-    const nslots = nbodies + extras.length;
-    this.reserveBodies(nslots);
     const S = this.velocities;
     S.fill(0, 0, 6 * nbodies);
     for (let k = 0; k !== extras.length; k++) {
@@ -131,52 +191,64 @@ export class FlatGSSolver extends Solver {
         const a = slotA[j];
         const b = slotB[j];
         const lambdaj = lambda[j];
-        const sA0 = rows[r + SA];
-        const sA1 = rows[r + SA + 1];
-        const sA2 = rows[r + SA + 2];
-        const sB0 = rows[r + SB];
-        const sB1 = rows[r + SB + 1];
-        const sB2 = rows[r + SB + 2];
-        const va0 = S[a];
-        const va1 = S[a + 1];
-        const va2 = S[a + 2];
+        const kind = kinds[j];
         const wa0 = S[a + 3];
         const wa1 = S[a + 4];
         const wa2 = S[a + 5];
-        const vb0 = S[b];
-        const vb1 = S[b + 1];
-        const vb2 = S[b + 2];
         const wb0 = S[b + 3];
         const wb1 = S[b + 4];
         const wb2 = S[b + 5];
-        // GA.multiplyVectors(vi, wi) + GB.multiplyVectors(vj, wj)
-        const GWlambda =
-          va0 * sA0 +
-          va1 * sA1 +
-          va2 * sA2 +
-          (wa0 * rows[r + RA] + wa1 * rows[r + RA + 1] + wa2 * rows[r + RA + 2]) +
-          (vb0 * sB0 +
-            vb1 * sB1 +
-            vb2 * sB2 +
-            (wb0 * rows[r + RB] + wb1 * rows[r + RB + 1] + wb2 * rows[r + RB + 2]));
-        let deltalambda = rows[r + INVC] * (rows[r + BS] - GWlambda - rows[r + EPS] * lambdaj);
-        if (lambdaj + deltalambda < rows[r + MIN]) {
-          deltalambda = rows[r + MIN] - lambdaj;
-        } else if (lambdaj + deltalambda > rows[r + MAX]) {
-          deltalambda = rows[r + MAX] - lambdaj;
+        const wdotA = wa0 * rows[r + RA] + wa1 * rows[r + RA + 1] + wa2 * rows[r + RA + 2];
+        const wdotB = wb0 * rows[r + RB] + wb1 * rows[r + RB + 1] + wb2 * rows[r + RB + 2];
+        let deltalambda: number;
+        if (kind === ANGULAR) {
+          // spatial parts are zero: G * Wlambda is the two angular dot products (see rowKind)
+          deltalambda = rows[r + INVC] * (rows[r + BS] - (wdotA + wdotB) - rows[r + EPS] * lambdaj);
+          deltalambda = clamp(deltalambda, lambdaj, rows[r + MIN], rows[r + MAX]);
+          lambda[j] = lambdaj + deltalambda;
+          deltalambdaTot += deltalambda > 0.0 ? deltalambda : -deltalambda;
+        } else if (kind !== GENERAL) {
+          // spatial parts -e_k and +e_k: their dot products are -v_k and +v_k (see rowKind)
+          const k = kind - AXIS;
+          const vak = S[a + k];
+          const vbk = S[b + k];
+          deltalambda =
+            rows[r + INVC] * (rows[r + BS] - (-vak + wdotA + (vbk + wdotB)) - rows[r + EPS] * lambdaj);
+          deltalambda = clamp(deltalambda, lambdaj, rows[r + MIN], rows[r + MAX]);
+          lambda[j] = lambdaj + deltalambda;
+          deltalambdaTot += deltalambda > 0.0 ? deltalambda : -deltalambda;
+          S[a + k] = vak - rows[r + MA] * deltalambda;
+          S[b + k] = vbk + rows[r + MB] * deltalambda;
+        } else {
+          const sA0 = rows[r + SA];
+          const sA1 = rows[r + SA + 1];
+          const sA2 = rows[r + SA + 2];
+          const sB0 = rows[r + SB];
+          const sB1 = rows[r + SB + 1];
+          const sB2 = rows[r + SB + 2];
+          const va0 = S[a];
+          const va1 = S[a + 1];
+          const va2 = S[a + 2];
+          const vb0 = S[b];
+          const vb1 = S[b + 1];
+          const vb2 = S[b + 2];
+          // GA.multiplyVectors(vi, wi) + GB.multiplyVectors(vj, wj)
+          const GWlambda =
+            va0 * sA0 + va1 * sA1 + va2 * sA2 + wdotA + (vb0 * sB0 + vb1 * sB1 + vb2 * sB2 + wdotB);
+          deltalambda = rows[r + INVC] * (rows[r + BS] - GWlambda - rows[r + EPS] * lambdaj);
+          deltalambda = clamp(deltalambda, lambdaj, rows[r + MIN], rows[r + MAX]);
+          lambda[j] = lambdaj + deltalambda;
+          deltalambdaTot += deltalambda > 0.0 ? deltalambda : -deltalambda;
+          // addToWlambda (bi and bj differ, so the values read above are still current)
+          const sa = rows[r + MA] * deltalambda;
+          S[a] = va0 + sa * sA0;
+          S[a + 1] = va1 + sa * sA1;
+          S[a + 2] = va2 + sa * sA2;
+          const sb = rows[r + MB] * deltalambda;
+          S[b] = vb0 + sb * sB0;
+          S[b + 1] = vb1 + sb * sB1;
+          S[b + 2] = vb2 + sb * sB2;
         }
-        lambda[j] = lambdaj + deltalambda;
-        deltalambdaTot += deltalambda > 0.0 ? deltalambda : -deltalambda;
-
-        // addToWlambda (bi and bj differ, so the values read above are still current)
-        const sa = rows[r + MA] * deltalambda;
-        S[a] = va0 + sa * sA0;
-        S[a + 1] = va1 + sa * sA1;
-        S[a + 2] = va2 + sa * sA2;
-        const sb = rows[r + MB] * deltalambda;
-        S[b] = vb0 + sb * sB0;
-        S[b + 1] = vb1 + sb * sB1;
-        S[b + 2] = vb2 + sb * sB2;
         S[a + 3] = wa0 + deltalambda * rows[r + IA];
         S[a + 4] = wa1 + deltalambda * rows[r + IA + 1];
         S[a + 5] = wa2 + deltalambda * rows[r + IA + 2];
@@ -221,6 +293,88 @@ export class FlatGSSolver extends Solver {
     return iter;
   }
 
+  /** ContactEquation.computeB(h): its Jacobian into rows[r..], and B. */
+  private contactB(
+    c: ContactEquation,
+    rows: Float64Array,
+    r: number,
+    F: Float64Array,
+    fa: number,
+    fb: number,
+    h: number,
+  ): number {
+    const bi = c.bi;
+    const bj = c.bj;
+    const ri = c.ri;
+    const rj = c.rj;
+    const n = c.ni;
+    const nx = n.x;
+    const ny = n.y;
+    const nz = n.z;
+    // rixn = ri x n, rjxn = rj x n (Vec3.cross)
+    const rixnx = ri.y * nz - ri.z * ny;
+    const rixny = ri.z * nx - ri.x * nz;
+    const rixnz = ri.x * ny - ri.y * nx;
+    const rjxnx = rj.y * nz - rj.z * ny;
+    const rjxny = rj.z * nx - rj.x * nz;
+    const rjxnz = rj.x * ny - rj.y * nx;
+    // G = [ -n  -rixn  n  rjxn ]
+    copy3(rows, r + SA, -nx, -ny, -nz);
+    copy3(rows, r + RA, -rixnx, -rixny, -rixnz);
+    copy3(rows, r + SB, nx, ny, nz);
+    copy3(rows, r + RB, rjxnx, rjxny, rjxnz);
+    // g = n . (xj + rj - xi - ri), summed as penetrationVec is built
+    const xi = bi.position;
+    const xj = bj.position;
+    const px = xj.x + rj.x - xi.x - ri.x;
+    const py = xj.y + rj.y - xi.y - ri.y;
+    const pz = xj.z + rj.z - xi.z - ri.z;
+    const g = nx * px + ny * py + nz * pz;
+    const ePlusOne = c.restitution + 1;
+    const vi = bi.velocity;
+    const vj = bj.velocity;
+    const wi = bi.angularVelocity;
+    const wj = bj.angularVelocity;
+    const GW =
+      ePlusOne * (vj.x * nx + vj.y * ny + vj.z * nz) -
+      ePlusOne * (vi.x * nx + vi.y * ny + vi.z * nz) +
+      (wj.x * rjxnx + wj.y * rjxny + wj.z * rjxnz) -
+      (wi.x * rixnx + wi.y * rixny + wi.z * rixnz);
+    const GiMf = giMf(rows, r, F, fa, fb);
+    return -g * c.a - GW * c.b - h * GiMf;
+  }
+
+  /** FrictionEquation.computeB(h): its Jacobian into rows[r..], and B (g is always zero). */
+  private frictionB(
+    c: FrictionEquation,
+    rows: Float64Array,
+    r: number,
+    F: Float64Array,
+    fa: number,
+    fb: number,
+    h: number,
+  ): number {
+    const ri = c.ri;
+    const rj = c.rj;
+    const t = c.t;
+    const tx = t.x;
+    const ty = t.y;
+    const tz = t.z;
+    const rixtx = ri.y * tz - ri.z * ty;
+    const rixty = ri.z * tx - ri.x * tz;
+    const rixtz = ri.x * ty - ri.y * tx;
+    const rjxtx = rj.y * tz - rj.z * ty;
+    const rjxty = rj.z * tx - rj.x * tz;
+    const rjxtz = rj.x * ty - rj.y * tx;
+    copy3(rows, r + SA, -tx, -ty, -tz);
+    copy3(rows, r + RA, -rixtx, -rixty, -rixtz);
+    copy3(rows, r + SB, tx, ty, tz);
+    copy3(rows, r + RB, rjxtx, rjxty, rjxtz);
+    const GW = gw(rows, r, c.bi, c.bj);
+    const GiMf = giMf(rows, r, F, fa, fb);
+    return -GW * c.b - h * GiMf;
+  }
+
   /** The body's slot: its index in world.bodies, else a slot after them. */
   private slotOf(body: Body, bodies: Body[]): number {
     const i = body.index;
@@ -239,11 +393,13 @@ export class FlatGSSolver extends Solver {
     this.lambda = new Float64Array(size);
     this.slotA = new Int32Array(size);
     this.slotB = new Int32Array(size);
+    this.kinds = new Int32Array(size);
   }
 
   private reserveBodies(n: number): void {
     if (this.velocities.length >= 6 * n) return;
     this.velocities = new Float64Array(6 * Math.max(n, this.velocities.length / 3, 16));
+    this.bodyTerms = new Float64Array(this.velocities.length);
   }
 
   private solveWithGSSolver(dt: number, world: World): number {
@@ -257,6 +413,88 @@ export class FlatGSSolver extends Solver {
       gs.equations = [];
     }
   }
+}
+
+/** AngularRow.computeB(h): -g a - computeGW() b - computeGiMf() h, its Jacobian (set by setAxis) into rows. */
+function angularB(
+  c: AngularRow,
+  rows: Float64Array,
+  r: number,
+  F: Float64Array,
+  fa: number,
+  fb: number,
+  h: number,
+): number {
+  const GA = c.jacobianElementA;
+  const GB = c.jacobianElementB;
+  copy3(rows, r + SA, GA.spatial.x, GA.spatial.y, GA.spatial.z);
+  copy3(rows, r + RA, GA.rotational.x, GA.rotational.y, GA.rotational.z);
+  copy3(rows, r + SB, GB.spatial.x, GB.spatial.y, GB.spatial.z);
+  copy3(rows, r + RB, GB.rotational.x, GB.rotational.y, GB.rotational.z);
+  return -c.g * c.a - gw(rows, r, c.bi, c.bj) * c.b - giMf(rows, r, F, fa, fb) * h;
+}
+
+/** Equation.computeGW from the Jacobian in rows[r..]: GA.multiplyVectors(vi, wi) + GB.multiplyVectors(vj, wj). */
+function gw(rows: Float64Array, r: number, bi: Body, bj: Body): number {
+  const vi = bi.velocity;
+  const wi = bi.angularVelocity;
+  const vj = bj.velocity;
+  const wj = bj.angularVelocity;
+  return (
+    vi.x * rows[r + SA] +
+    vi.y * rows[r + SA + 1] +
+    vi.z * rows[r + SA + 2] +
+    (wi.x * rows[r + RA] + wi.y * rows[r + RA + 1] + wi.z * rows[r + RA + 2]) +
+    (vj.x * rows[r + SB] +
+      vj.y * rows[r + SB + 1] +
+      vj.z * rows[r + SB + 2] +
+      (wj.x * rows[r + RB] + wj.y * rows[r + RB + 1] + wj.z * rows[r + RB + 2]))
+  );
+}
+
+/** Equation.computeGiMf from the Jacobian in rows[r..] and the bodies' invMass f, invI tau in F. */
+function giMf(rows: Float64Array, r: number, F: Float64Array, fa: number, fb: number): number {
+  return (
+    F[fa] * rows[r + SA] +
+    F[fa + 1] * rows[r + SA + 1] +
+    F[fa + 2] * rows[r + SA + 2] +
+    (F[fa + 3] * rows[r + RA] + F[fa + 4] * rows[r + RA + 1] + F[fa + 5] * rows[r + RA + 2]) +
+    (F[fb] * rows[r + SB] +
+      F[fb + 1] * rows[r + SB + 1] +
+      F[fb + 2] * rows[r + SB + 2] +
+      (F[fb + 3] * rows[r + RB] + F[fb + 4] * rows[r + RB + 1] + F[fb + 5] * rows[r + RB + 2]))
+  );
+}
+
+/**
+ * How the iterations may treat a row. GENERAL: as GSSolver. ANGULAR: every spatial entry is zero
+ * (an AngularRow). AXIS + k: spatial A is -e_k and B is +e_k exactly (a point constraint's
+ * equation along world axis k). The products with zero entries and the multiplications by +-1 are
+ * then left out, which gives the same numbers: v * (+-1) is +-v exactly, and x + (+-0) is x unless x
+ * is zero, so G * Wlambda can differ only in the sign of a zero, which changes no later value (the
+ * vlambda/wlambda sums start at +0 and so are never -0, lambda never becomes -0, and B - GW only
+ * keeps the sign when B is a zero too; then delta lambda is a zero and adds nothing). Only used
+ * when every body is a world body (vlambda of other bodies start from their own values).
+ */
+function rowKind(rows: Float64Array, r: number): number {
+  const a0 = rows[r + SA];
+  const a1 = rows[r + SA + 1];
+  const a2 = rows[r + SA + 2];
+  const b0 = rows[r + SB];
+  const b1 = rows[r + SB + 1];
+  const b2 = rows[r + SB + 2];
+  if (a0 === 0 && a1 === 0 && a2 === 0 && b0 === 0 && b1 === 0 && b2 === 0) return ANGULAR;
+  if (a0 === -1 && b0 === 1 && a1 === 0 && a2 === 0 && b1 === 0 && b2 === 0) return AXIS;
+  if (a1 === -1 && b1 === 1 && a0 === 0 && a2 === 0 && b0 === 0 && b2 === 0) return AXIS + 1;
+  if (a2 === -1 && b2 === 1 && a0 === 0 && a1 === 0 && b0 === 0 && b1 === 0) return AXIS + 2;
+  return GENERAL;
+}
+
+/** GSSolver's bounds on lambda + delta lambda: the clamped delta lambda. */
+function clamp(deltalambda: number, lambdaj: number, min: number, max: number): number {
+  if (lambdaj + deltalambda < min) return min - lambdaj;
+  if (lambdaj + deltalambda > max) return max - lambdaj;
+  return deltalambda;
 }
 
 function copy3(out: Float64Array, o: number, x: number, y: number, z: number): void {
