@@ -2,13 +2,16 @@
  * "What if" in headless Chromium: the 105B demo opened, its pike moved 100 ms later by keyboard
  * (what if it began later?); once resimulated, the previous take is drawn as a translucent ghost
  * beside the diver at the same cursor time (set off along x, another pose after the change), the
- * result card names both outcomes, a screenshot is kept, "Show previous take" hides and shows the
- * ghost, and opening another demo leaves no previous take. No console errors.
+ * result card names both outcomes, past the shorter take's end its last frame is held, screenshots
+ * are kept, "Show previous take" hides and shows the ghost, undo makes the edited take the previous
+ * one, and opening another demo leaves no previous take. Then two dives pressed online from the
+ * same platform: the second is compared with the first. No console errors.
  */
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { launchChromium, type Browser } from './browser';
-import { expectSceneDrawn, openApp, waitForRecording, waitForView } from './appPage';
+import { expectSceneDrawn, openApp, waitForRecording, waitForStatus, waitForView } from './appPage';
+import type { MotionEventData } from '../../src/worker/protocol';
 import { RESULTS_DIR } from './measurements';
 import { GHOST_OFFSET_X } from '../../src/view/ghost';
 
@@ -97,6 +100,28 @@ describe('the previous take as a ghost', () => {
     expect(text).toContain(`now: ${now.code}, ${angle(now.entryAngle)} (`);
     expect(text).toMatch(/^previous: .+ · now: .+$/);
 
+    // past the end of the shorter take the ghost holds its last frame
+    const ends = await page.evaluate(() => {
+      const { previous } = window.__ap!.takes();
+      const pelvis = window.__ap!.driver.geometry!.findIndex((l) => l.name === 'pelvis');
+      const r = previous!.recording;
+      const at = ((r.frameCount - 1) * r.bodies + pelvis) * 7;
+      return {
+        previousEnd: (r.frameCount - 1) * r.interval,
+        currentEnd: window.__ap!.offline().duration,
+        lastPelvis: Array.from(r.states.subarray(at, at + 3)),
+      };
+    });
+    // the later pike enters later: its recording is the longer one
+    expect(ends.previousEnd).toBeLessThan(ends.currentEnd);
+    await page.evaluate((c) => window.__ap!.refiner.seek(c), ends.currentEnd);
+    await page.waitForFunction((c) => Math.abs(window.__ap!.driver.view!.time - c) < 1e-9, ends.currentEnd);
+    const held = (await ghost(page))!;
+    expect(held.visible).toBe(true);
+    expect(held.ghostPelvis![0]).toBeCloseTo(ends.lastPelvis[0] + GHOST_OFFSET_X, 5);
+    expect(held.ghostPelvis![1]).toBeCloseTo(ends.lastPelvis[1], 5);
+    expect(held.ghostPelvis![2]).toBeCloseTo(ends.lastPelvis[2], 5);
+
     await page.evaluate((c) => window.__ap!.refiner.seek(c), t);
     await page.waitForFunction((c) => Math.abs(window.__ap!.driver.view!.time - c) < 1e-9, t);
     await page.screenshot({ path: `${RESULTS_DIR}/ghost-side.png` });
@@ -129,6 +154,54 @@ describe('the previous take as a ghost', () => {
     expect(await page.evaluate(() => window.__ap!.takes().previous)).toBeNull();
     await expect.poll(async () => (await ghost(page))?.visible).toBe(false);
     expect(await page.getByTestId('take-comparison').count()).toBe(0);
+    expect(problems).toEqual([]);
+    await page.close();
+  });
+
+  it('a second online dive from the same platform is compared with the first', async () => {
+    const { page, problems } = await openApp(browser.context, url, 1280, 800);
+    await waitForView(page);
+    /** the 105B's events pressed online (each at its time, the clock stepped by the test hook) */
+    const dive = async (pikeAt: number): Promise<string> => {
+      await page.evaluate(async (pike) => {
+        const ap = window.__ap!;
+        const events: MotionEventData[] = [
+          { t: 0.461, action: 'crouch-arms-up', x: 0.802, y: 0.003 },
+          { t: 0.826, action: 'takeoff-forward', x: 0.695, y: 0.999 },
+          { t: pike, action: 'pike', x: 0, y: 0.059 },
+          { t: 2.216, action: 'straight-extend', x: 0.199, y: 0.024 },
+        ];
+        ap.driver.setSpeed(0.1);
+        await ap.driver.press('stand-forward', { x: 0.998, y: 0.614 });
+        for (const e of events) {
+          await ap.stepTo(e.t);
+          await ap.driver.press(e.action, e);
+        }
+        await ap.driver.step(4000);
+      }, pikeAt);
+      await waitForStatus(page, 'finished');
+      await waitForRecording(page);
+      return page.evaluate(() => window.__ap!.state().report!.trajectoryHash);
+    };
+    await page.evaluate(() => window.__ap!.driver.setPlatform(5));
+    await waitForStatus(page, 'ready');
+    const first = await dive(0.923);
+    expect(await page.evaluate(() => window.__ap!.takes().previous)).toBeNull();
+    await page.getByRole('button', { name: 'Dive again' }).click();
+    await waitForStatus(page, 'ready');
+    // online again: no ghost while the new dive is under way
+    await expect.poll(async () => (await ghost(page))?.visible ?? false).toBe(false);
+    const second = await dive(1.023);
+    expect(second).not.toBe(first);
+    const takes = await page.evaluate(() => {
+      const t = window.__ap!.takes();
+      return { previous: t.previous?.report.trajectoryHash, current: t.current?.report.trajectoryHash };
+    });
+    expect(takes).toEqual({ previous: first, current: second });
+    await expect.poll(async () => (await ghost(page))?.visible).toBe(true);
+    await expect
+      .poll(() => page.getByTestId('take-comparison').textContent())
+      .toMatch(/^previous: .+ · now: .+$/);
     expect(problems).toEqual([]);
     await page.close();
   });
