@@ -3,13 +3,17 @@
  * controllers and the recording: standing for 10 s, a 105B from 5 m and a 107C from 10 m. Each is
  * warmed up (V8 needs a few simulated seconds to optimise), then run several times; the median is
  * printed beside the thesis's figure (ODE on a 2004 Pentium 4). Then the wall time of a 21-sample
- * timing optimization. The last line is one JSON object.
+ * timing optimization of a 5 m dive's last event (101A and 105B), on one thread and on a pool of
+ * worker threads, against the goal of 1.5 s, with the machine's load at the time (the numbers are
+ * only as quiet as the machine). The last line is one JSON object.
  */
 import { readFileSync } from 'node:fs';
 import { parseMotionJson, type MotionDocument } from '../motion/document';
 import { simulateDive } from '../sports/diving/simulateDive';
 import { diveInput } from '../analysis/report';
 import { optimizeEvent } from '../analysis/optimize';
+import { nodeOptimizerPool } from '../worker/optimizerNode';
+import { availableParallelism, loadavg } from 'node:os';
 
 const RUNS = 5;
 /** simulated s per wall s, thesis 5.1 */
@@ -65,26 +69,74 @@ for (const c of CASES) {
   );
 }
 
-// The thesis's timing optimization: 21 samples of a 5 m dive's last event, single-threaded (the
-// app's worker pool splits the samples; on 2 cores it runs about twice as fast).
-const dive = motion('101a.json');
-const { platform, events } = diveInput(dive);
-const last = events.length - 1;
-optimizeEvent(platform, events, last, 't', { samples: 21 }); // warm-up
-const optimizeWall = median(
-  Array.from({ length: 3 }, () => {
-    const start = performance.now();
-    optimizeEvent(platform, events, last, 't', { samples: 21 });
-    return (performance.now() - start) / 1000;
-  }),
+// The thesis's timing optimization: 21 samples of a 5 m dive's last event, first on one thread,
+// then on the worker_threads pool. The app's pool has every core but one (the page keeps one);
+// on a 2-core machine that is a single worker, no faster than one thread, so the bench uses one
+// worker per core (os.availableParallelism()), as a page with spare cores would.
+const OPTIMIZE_RUNS = 5;
+const workers = availableParallelism();
+const optimizeCases = ['101a.json', '105b.json'].map((file) => {
+  const { platform, events } = diveInput(motion(file));
+  return { file, platform, events, last: events.length - 1 };
+});
+
+const oneThread: Record<string, number> = {};
+for (const c of optimizeCases) {
+  optimizeEvent(c.platform, c.events, c.last, 't', { samples: 21 }); // warm-up
+  oneThread[c.file] = median(
+    Array.from({ length: 3 }, () => {
+      const start = performance.now();
+      optimizeEvent(c.platform, c.events, c.last, 't', { samples: 21 });
+      return (performance.now() - start) / 1000;
+    }),
+  );
+}
+
+const pool = nodeOptimizerPool(workers);
+pool.warm();
+const onPool: Record<string, number> = {};
+const simulations: Record<string, number> = {};
+try {
+  for (const c of optimizeCases) {
+    // warm: the threads started and their code optimised by one run; each timed run is a new job,
+    // so every worker still simulates its own saved state before the event
+    await pool.run(c.platform, c.events, c.last, 't', { samples: 21 });
+    const walls: number[] = [];
+    for (let k = 0; k < OPTIMIZE_RUNS; k++) {
+      const start = performance.now();
+      const r = await pool.run(c.platform, c.events, c.last, 't', { samples: 21 });
+      walls.push((performance.now() - start) / 1000);
+      simulations[c.file] = r.simulations;
+    }
+    onPool[c.file] = median(walls);
+  }
+} finally {
+  pool.close();
+}
+
+const GOAL = 1.5;
+const load = loadavg()[0];
+console.log(
+  `\n21-sample timing optimization of a 5 m dive's last event (median wall s; goal ${GOAL} s; 1-min load ${load.toFixed(1)} on ${workers} cores):`,
 );
 console.log(
-  `\n21-sample timing optimization of 101A's last event (5 m), one thread: ${optimizeWall.toFixed(2)} s`,
+  `| dive | one thread | pool of ${workers} worker threads (warm) | simulations on the pool | goal |`,
 );
+console.log(`|---|---|---|---|---|`);
+for (const c of optimizeCases)
+  console.log(
+    `| ${c.file} | ${oneThread[c.file].toFixed(2)} | ${onPool[c.file].toFixed(2)} | ${simulations[c.file]} | ${onPool[c.file] <= GOAL ? 'met' : 'not met'} |`,
+  );
+const worst = Math.max(...optimizeCases.map((c) => onPool[c.file]));
 console.log(
   JSON.stringify({
     diving: Number((totalSimulated / totalWall).toFixed(2)),
     ...results,
-    'optimize 21 samples (s, one thread)': Number(optimizeWall.toFixed(3)),
+    'optimize 21 samples (s, one thread)': Number(oneThread['101a.json'].toFixed(3)),
+    [`optimize 21 samples (s, ${workers} workers)`]: Number(onPool['101a.json'].toFixed(3)),
+    'optimize 105B 21 samples (s, one thread)': Number(oneThread['105b.json'].toFixed(3)),
+    [`optimize 105B 21 samples (s, ${workers} workers)`]: Number(onPool['105b.json'].toFixed(3)),
+    'optimize goal met': worst <= GOAL,
+    load: Number(load.toFixed(2)),
   }),
 );

@@ -1,12 +1,14 @@
 /**
- * npm run optimize -- FILE.json --event INDEX [--samples N] [--range SECONDS] [--param t|x|y]:
- * tunes one event of a motion for the best water entry (thesis 4.3.2) and prints one JSON object:
- * the event's value and entry cost before and after, the timing window, the samples.
+ * npm run optimize -- FILE.json --event INDEX [--samples N] [--range SECONDS] [--param t|x|y]
+ * [--workers N]: tunes one event of a motion for the best water entry (thesis 4.3.2) and prints one
+ * JSON object: the event's value and entry cost before and after, the timing window, the samples.
+ * With --workers above 1 the samples run on that many worker threads (the same result).
  */
 import { readFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
 import { MotionError, parseMotionJson } from '../motion/document';
 import { optimizeEvent, type Parameter } from '../analysis/optimize';
+import { nodeOptimizerPool } from '../worker/optimizerNode';
 
 function fail(message: string): never {
   process.stderr.write(`optimize: ${message}\n`);
@@ -22,6 +24,7 @@ try {
       samples: { type: 'string', default: '21' },
       range: { type: 'string' },
       param: { type: 'string', default: 't' },
+      workers: { type: 'string', default: '1' },
     },
   });
 } catch (e) {
@@ -30,7 +33,9 @@ try {
 const { positionals, values } = parsed;
 const file = positionals[0];
 if (!file || values.event === undefined)
-  fail('usage: npm run optimize -- FILE.json --event INDEX [--samples N] [--range SECONDS] [--param t|x|y]');
+  fail(
+    'usage: npm run optimize -- FILE.json --event INDEX [--samples N] [--range SECONDS] [--param t|x|y] [--workers N]',
+  );
 const index = Number(values.event);
 const samples = Number(values.samples);
 const range = values.range === undefined ? undefined : Number(values.range);
@@ -38,6 +43,9 @@ const parameter = values.param as Parameter;
 if (!['t', 'x', 'y'].includes(parameter)) fail(`--param must be t, x or y (got ${values.param})`);
 if (!Number.isInteger(samples) || samples < 2 || samples > 201)
   fail(`--samples must be an integer 2..201 (got ${values.samples})`);
+const workers = Number(values.workers);
+if (!Number.isInteger(workers) || workers < 1 || workers > 64)
+  fail(`--workers must be an integer 1..64 (got ${values.workers})`);
 if (range !== undefined && !(range > 0 && range <= 5))
   fail(`--range must be a number of seconds in (0, 5] (got ${values.range})`);
 
@@ -53,7 +61,17 @@ if (!Number.isInteger(index) || index < 1 || index >= doc.events.length)
   );
 
 const start = performance.now();
-const r = optimizeEvent(doc.environment.platform, doc.events, index, parameter, { samples, range });
+let r;
+if (workers === 1)
+  r = optimizeEvent(doc.environment.platform, doc.events, index, parameter, { samples, range });
+else {
+  const pool = nodeOptimizerPool(workers);
+  try {
+    r = await pool.run(doc.environment.platform, doc.events, index, parameter, { samples, range });
+  } finally {
+    pool.close();
+  }
+}
 process.stdout.write(
   JSON.stringify({
     event: index,

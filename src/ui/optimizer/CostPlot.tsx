@@ -2,6 +2,8 @@
  * The optimizer's plot (SVG): the entry cost C of each sample against the sampled values, the
  * timing window shaded (the values whose cost stays within the tolerance of the best), the
  * tolerance's level, the present value as a dashed line and the best (refined) value as a marker.
+ * C is drawn on a log scale: a missed timing costs a hundred times a clean one, and on a linear
+ * scale the valley around the best, where the window is, would be a flat line.
  */
 import { WINDOW_TOLERANCE, type OptimizeResult } from '../../analysis/optimize';
 import { PARAMETER_NAMES, valueText } from './optimizerText';
@@ -16,9 +18,14 @@ export function CostPlot({ result }: { result: OptimizeResult }) {
   const x0 = Math.min(...xs);
   const x1 = Math.max(...xs);
   const limit = result.after.cost + WINDOW_TOLERANCE * WINDOW_TOLERANCE;
-  const yMax = Math.max(limit, ...samples.map((s) => s.cost), result.before.cost) * 1.05;
+  const costs = [limit, ...samples.map((s) => s.cost), result.before.cost, result.after.cost];
+  // a decade at least, bounded below so that a perfect entry (C = 0) stays on the plot
+  const yMax = Math.max(...costs);
+  const yMin = Math.max(1e-6, Math.min(yMax / 10, Math.min(...costs) / 1.5));
   const px = (v: number) => M.left + ((v - x0) / (x1 - x0 || 1)) * (W - M.left - M.right);
-  const py = (c: number) => H - M.bottom - (c / yMax) * (H - M.top - M.bottom);
+  const py = (c: number) =>
+    H - M.bottom - (Math.log(Math.max(c, yMin) / yMin) / Math.log(yMax / yMin)) * (H - M.top - M.bottom);
+  const costTick = (c: number) => (c < 0.01 ? c.toExponential(0) : c < 1 ? c.toFixed(2) : c.toFixed(1));
   const p = result.parameter;
   const axis = p === 't' ? 'time of the event (s)' : PARAMETER_NAMES[p];
   const tick = (v: number) => (p === 't' ? v.toFixed(2) : v.toFixed(2));
@@ -45,10 +52,10 @@ export function CostPlot({ result }: { result: OptimizeResult }) {
       <line className="optimizer-axis" x1={M.left} y1={M.top} x2={M.left} y2={H - M.bottom} />
       <line className="optimizer-limit" x1={M.left} y1={py(limit)} x2={W - M.right} y2={py(limit)} />
       <text className="optimizer-tick" x={M.left - 4} y={H - M.bottom} textAnchor="end">
-        0
+        {costTick(yMin)}
       </text>
       <text className="optimizer-tick" x={M.left - 4} y={M.top + 8} textAnchor="end">
-        {yMax < 0.1 ? yMax.toFixed(3) : yMax.toFixed(2)}
+        {costTick(yMax)}
       </text>
       <text className="optimizer-tick" x={M.left} y={H - M.bottom + 12} textAnchor="start">
         {tick(x0)}
@@ -64,7 +71,7 @@ export function CostPlot({ result }: { result: OptimizeResult }) {
         transform={`translate(11 ${(M.top + H - M.bottom) / 2}) rotate(-90)`}
         textAnchor="middle"
       >
-        C (rad²)
+        C (rad², log)
       </text>
       <polyline
         className="optimizer-curve"

@@ -1,0 +1,39 @@
+/**
+ * npm run optimize: one JSON object with the event's value and cost before and after and the
+ * window; the same answer on worker threads (--workers 2) as on one thread; bad options refused.
+ */
+import { describe, expect, it } from 'vitest';
+import { spawnSync } from 'node:child_process';
+
+const run = (...args: string[]) =>
+  spawnSync('npx', ['tsx', 'src/cli/optimize.ts', 'public/motions/diving/105b.json', ...args], {
+    encoding: 'utf8',
+  });
+
+describe('optimize CLI', () => {
+  it('prints the optimization as one JSON object, the same on worker threads', () => {
+    const options = ['--event', '4', '--samples', '5', '--range', '0.02'];
+    const one = run(...options);
+    expect(one.status).toBe(0);
+    const a = JSON.parse(one.stdout);
+    expect(a).toMatchObject({
+      event: 4,
+      action: 'straight-extend',
+      parameter: 't',
+      before: { value: 2.216 },
+    });
+    expect(a.samples).toHaveLength(5);
+    expect(a.after.cost).toBeLessThanOrEqual(a.before.cost);
+    expect(a.window.from).toBeLessThanOrEqual(a.window.to);
+    const pooled = run(...options, '--workers', '2');
+    expect(pooled.status).toBe(0);
+    const b = JSON.parse(pooled.stdout);
+    for (const key of ['before', 'after', 'window', 'evaluations', 'samples']) expect(b[key]).toEqual(a[key]);
+  });
+
+  it('refuses a bad worker count with exit code 2', () => {
+    const r = run('--event', '4', '--workers', '0');
+    expect(r.status).toBe(2);
+    expect(r.stderr).toMatch(/--workers must be an integer/);
+  });
+});
