@@ -44,12 +44,17 @@ export function makePlatform(height: PlatformHeight): Body {
 
 /** Vertical half-extent (m) of a body's bounding box as it is turned now. */
 function verticalExtent(link: Link): number {
-  const { x, y, z, w } = link.body.quaternion;
-  const [hx, hy, hz] = link.halfExtents;
+  const q = link.body.quaternion;
+  const x = q.x;
+  const y = q.y;
+  const z = q.z;
+  const w = q.w;
+  // indexed, not destructured: array destructuring runs the iterator protocol every step
+  const h = link.halfExtents;
   return (
-    Math.abs(2 * (x * y + w * z)) * hx +
-    Math.abs(1 - 2 * (x * x + z * z)) * hy +
-    Math.abs(2 * (y * z - w * x)) * hz
+    Math.abs(2 * (x * y + w * z)) * h[0] +
+    Math.abs(1 - 2 * (x * x + z * z)) * h[1] +
+    Math.abs(2 * (y * z - w * x)) * h[2]
   );
 }
 
@@ -87,7 +92,9 @@ export class Pool implements StepHook {
 
   beforeStep(): void {
     const h = this.physics.h;
-    for (const { link, drag, reach } of this.bodies) {
+    const bodies = this.bodies;
+    for (let i = 0; i < bodies.length; i++) {
+      const { link, drag, reach } = bodies[i];
       const body = link.body;
       const ext = verticalExtent(link);
       const s = Math.min(1, Math.max(0, (ext - body.position.y) / (2 * ext)));
@@ -109,7 +116,9 @@ export class Pool implements StepHook {
     if (this.physics.world.contacts.length > 0) this.moments.lastSupportContact = time;
     let anyWet = false;
     let allUnder = true;
-    for (const { link } of this.bodies) {
+    const bodies = this.bodies;
+    for (let i = 0; i < bodies.length; i++) {
+      const link = bodies[i].link;
       const ext = verticalExtent(link);
       const y = link.body.position.y;
       if (y - ext < 0) anyWet = true;
@@ -118,7 +127,12 @@ export class Pool implements StepHook {
     const m = this.moments;
     if (anyWet && m.firstWaterContact === null) m.firstWaterContact = time;
     if (m.upperBodyUnderWater === null && m.firstWaterContact !== null) {
-      if (this.upper.every((l) => l.body.position.y + verticalExtent(l) < 0)) m.upperBodyUnderWater = time;
+      let under = true;
+      for (let i = 0; i < this.upper.length && under; i++) {
+        const l = this.upper[i];
+        under = l.body.position.y + verticalExtent(l) < 0;
+      }
+      if (under) m.upperBodyUnderWater = time;
     }
     if (allUnder && this.submergedAt === null) this.submergedAt = time;
   }
