@@ -1,0 +1,34 @@
+/** The optimizer panel's sentences: the timing window in ms, a one-sample window, the cost as RMS degrees. */
+import { describe, expect, it } from 'vitest';
+import { costText, windowText } from '../../src/ui/optimizer/optimizerText';
+
+const samples = [0.8, 0.815, 0.83, 0.845, 0.86, 0.875, 0.89, 0.905, 0.92].map((value) => ({
+  value,
+  cost: 1,
+}));
+
+describe('optimizer text', () => {
+  it('states the window with its width in ms and the tolerance', () => {
+    expect(windowText({ parameter: 't', window: { from: 0.83, to: 0.905 }, samples })).toBe(
+      'window 0.830–0.905 s: 75 ms within (5°)² of the best cost',
+    );
+  });
+
+  it('says when the window reaches the sampled range’s edge, or is a single sample', () => {
+    expect(windowText({ parameter: 't', window: { from: 0.8, to: 0.845 }, samples })).toMatch(
+      /45 ms .*edge of the sampled range/,
+    );
+    expect(windowText({ parameter: 't', window: { from: 0.86, to: 0.86 }, samples })).toBe(
+      'window: only the sample at 0.860 s is within (5°)² of the best cost: the timing is narrower than the 15 ms between samples',
+    );
+    expect(windowText({ parameter: 'x', window: { from: 0.83, to: 0.89 }, samples })).toBe(
+      'window x 0.830–0.890: 0.060 wide within (5°)² of the best cost',
+    );
+  });
+
+  it('gives the cost in rad² and as the RMS angle it amounts to', () => {
+    // C is a mean of squared angles: (10 deg)^2 is 0.0305 rad^2
+    expect(costText(((10 * Math.PI) / 180) ** 2)).toBe('0.0305 rad² (10.0° RMS)');
+    expect(costText(8.229)).toBe('8.229 rad² (164.4° RMS)');
+  });
+});
