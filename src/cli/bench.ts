@@ -13,6 +13,7 @@ import { simulateDive } from '../sports/diving/simulateDive';
 import { diveInput } from '../analysis/report';
 import { optimizeEvent } from '../analysis/optimize';
 import { nodeOptimizerPool } from '../worker/optimizerNode';
+import { poolSizeFor } from '../analysis/optimizePool';
 import { availableParallelism, loadavg } from 'node:os';
 
 const RUNS = 5;
@@ -127,6 +128,9 @@ for (const c of optimizeCases)
   console.log(
     `| ${c.file} | ${oneThread[c.file].toFixed(2)} | ${onPool[c.file].toFixed(2)} | ${simulations[c.file]} | ${onPool[c.file] <= GOAL ? 'met' : 'not met'} |`,
   );
+console.log(
+  `(the app's own pool here would be ${poolSizeFor(workers)} worker${poolSizeFor(workers) === 1 ? ', about the one-thread figure' : 's'}: every core but the page's)`,
+);
 const worst = Math.max(...optimizeCases.map((c) => onPool[c.file]));
 console.log(
   JSON.stringify({
