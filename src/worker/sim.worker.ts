@@ -28,6 +28,12 @@ let offline: OfflineMotion | null = null;
 const clock = new RealtimeClock(STEP);
 const preview = new PosePreview();
 let lastClockMessage = 0;
+/**
+ * The clock fell behind at some tick since the last clock message. The clock knows it per tick
+ * (8 ms) but tells at 10 Hz: a short stall between two messages drops time, so it is said in the
+ * next message rather than lost with that tick.
+ */
+let behindSinceMessage = false;
 
 function sendFrames(): void {
   const frames = session?.takeFrames();
@@ -42,9 +48,10 @@ function sendClock(now: number): void {
     running: clock.running,
     speed: clock.speed,
     achievedSpeed: clock.running ? clock.achievedSpeed : 0,
-    behind: clock.behind,
+    behind: clock.behind || behindSinceMessage,
     stats: session.stats(),
   });
+  behindSinceMessage = false;
 }
 
 function finishIfOver(now: number): void {
@@ -70,6 +77,7 @@ function tick(): void {
       done += batch;
     }
     clock.took(done, performance.now());
+    behindSinceMessage ||= clock.behind;
     sendFrames();
     finishIfOver(now);
   }
