@@ -18,6 +18,7 @@ import { parseArgs } from 'node:util';
 import { build, preview } from 'vite';
 import { launchChromium } from '../e2e/browser';
 import { openApp, waitForView } from '../e2e/appPage';
+import type { LiveStats } from '../../src/worker/protocol';
 import { HeapProbe, type HeapSample } from './heap';
 import { changeSettings, pressDive, seededRandom, standReady } from './person';
 
@@ -66,7 +67,7 @@ interface SampleRow {
   buffersMb: number;
   /** MB of Blink's (DOM) heap of the page, beside its JS heap */
   pageDomMb: number;
-  /** dives so far (ended in the water or restarted) */
+  /** dives so far (however they went) */
   dives: number;
 }
 
@@ -105,9 +106,13 @@ async function main(): Promise<number> {
   const browser = await launchChromium();
   const rng = seededRandom(seed);
   const rows: SampleRow[] = [];
-  const outcomes = { finished: 0, restarted: 0 };
+  const outcomes = { finished: 0, restarted: 0, abandoned: 0 };
+  const abandoned: { time: number; phase: string; comHeight: number }[] = [];
   const settings: Record<string, number> = {};
-  const dives = () => outcomes.finished + outcomes.restarted;
+  const dives = () => outcomes.finished + outcomes.restarted + outcomes.abandoned;
+  const onAbandoned = (s: LiveStats | null) => {
+    if (s) abandoned.push({ time: s.time, phase: s.phase, comHeight: Math.round(s.comHeight * 100) / 100 });
+  };
   let sampler: ReturnType<typeof setTimeout> | null = null;
   try {
     const { page, problems } = await openApp(browser.context, url, 1280, 800);
@@ -119,7 +124,7 @@ async function main(): Promise<number> {
 
     // the first dive warms everything up (shaders, the offline replay, the caches); what it leaves
     // is the baseline the rest of the run is measured against
-    outcomes[await pressDive(page, rng)]++;
+    outcomes[await pressDive(page, rng, { onAbandoned })]++;
     await standReady(page);
     const retainedStart = await probe.sample(true);
     rows.push(row(retainedStart, dives()));
@@ -141,7 +146,7 @@ async function main(): Promise<number> {
       for (const c of await changeSettings(page, rng))
         settings[c.split(' ')[0]] = (settings[c.split(' ')[0]] ?? 0) + 1;
       // about one dive in eight is restarted in the air, as a person trying again would
-      outcomes[await pressDive(page, rng, { restartMidway: rng() < 0.125 })]++;
+      outcomes[await pressDive(page, rng, { restartMidway: rng() < 0.125, onAbandoned })]++;
       process.stdout.write(`\r${dives()} dives, ${Math.round((until - Date.now()) / 1000)} s left   `);
     }
     process.stdout.write('\n');
@@ -164,6 +169,8 @@ async function main(): Promise<number> {
       loadAverage: loadavg().map((l) => Math.round(l * 100) / 100),
       limitMb: HEAP_LIMIT_MB,
       dives: { ...outcomes, total: dives() },
+      /** the live numbers of the dives given up on (not ended 6 s after the takeoff) */
+      abandoned,
       settingsChanged: settings,
       workers: probe.workerCount,
       maxMb: {
@@ -190,7 +197,7 @@ async function main(): Promise<number> {
     writeFileSync(values.out, JSON.stringify({ ...report, passed }, null, 2) + '\n');
     console.log(
       [
-        `soak: ${minutes} min of online use, ${outcomes.finished} dives ended in the water and ${outcomes.restarted} restarted (load average ${report.loadAverage.join(' ')})`,
+        `soak: ${minutes} min of online use, ${outcomes.finished} dives ended in the water, ${outcomes.restarted} restarted in the air, ${outcomes.abandoned} given up on (load average ${report.loadAverage.join(' ')})`,
         `JS heap max (with array buffers): page ${report.maxMb.page} MB, worker ${report.maxMb.worker} MB, sum ${report.maxMb.sum} MB (goal < ${HEAP_LIMIT_MB} MB; V8 heaps alone at most ${report.maxMb.v8} MB, array buffers ${report.maxMb.buffers} MB)`,
         `retained after GC: fresh ${retainedFresh.sumMb} MB, after the first dive ${retainedStart.sumMb} MB, at the end ${retainedEnd.sumMb} MB (growth ${growthMb} MB, trend ${report.retainedAfterGcMb.slopeMbPerMinute} MB/min)`,
         problems.length ? `page problems: ${problems.join('; ')}` : 'no console errors',

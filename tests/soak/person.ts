@@ -7,6 +7,7 @@
  * Points on the pads are drawn from a seeded generator, so a run can be repeated.
  */
 import type { Page } from 'playwright-core';
+import type { LiveStats } from '../../src/worker/protocol';
 import { pad, pressPad, waitForRecording, waitForStatus } from '../e2e/appPage';
 
 /** mulberry32: a small seeded generator of numbers in [0, 1) */
@@ -30,13 +31,19 @@ const CAMERAS = ['side', 'front', 'follow', 'orbit'] as const;
 const POSITIONS = ['pike', 'open pike', 'tuck', 'twist'] as const;
 const EXTENSIONS = ['straight extend', 'lateral extend'] as const;
 
-/** How a dive went: ended in the water (replayed offline), or restarted before it ended. */
-export type DiveOutcome = 'finished' | 'restarted';
+/**
+ * How a dive went: ended in the water (and replayed offline), restarted in the air on purpose, or
+ * given up on because it did not end.
+ */
+export type DiveOutcome = 'finished' | 'restarted' | 'abandoned';
+
+/** s of simulated time after the takeoff when a dive that has not ended is given up */
+const GIVE_UP_AFTER_TAKEOFF = 6;
 
 const status = (page: Page) => page.evaluate(() => window.__ap!.state().status);
 
 /** Clicks a toolbar button by its exact name within a named group (speed, platform, camera). */
-async function clickIn(page: Page, group: string, name: string): Promise<void> {
+export async function clickIn(page: Page, group: string, name: string): Promise<void> {
   await page.getByRole('group', { name: group }).getByRole('button', { name, exact: true }).click();
 }
 
@@ -89,38 +96,54 @@ export interface DiveOptions {
   restartMidway?: boolean;
   /** wall ms a dive may take before it is given up and restarted */
   maxWallMs?: number;
+  /**
+   * a forward dive whose stand, crouch and takeoff are pressed at points known to leave the
+   * platform (those of the browser test's pressed dive); the position and extension still vary
+   */
+  sure?: boolean;
+  /** told the live numbers of a dive given up on */
+  onAbandoned?: (stats: LiveStats | null) => void;
 }
 
 /**
- * One dive pressed on the palette from the diver standing ready, at the current speed. Returns
- * whether it ended in the water (and its offline replay loaded) or was restarted.
+ * One dive pressed on the palette from the diver standing ready, at the current speed; how it
+ * went.
  */
 export async function pressDive(page: Page, rng: Rng, options: DiveOptions = {}): Promise<DiveOutcome> {
   const maxWallMs = options.maxWallMs ?? 90_000;
   const started = Date.now();
   const left = () => Math.max(1_000, maxWallMs - (Date.now() - started));
   await standReady(page);
-  const facing = rng() < 0.5 ? 'forward' : 'backward';
+  const sure = options.sure ?? false;
+  const facing = sure || rng() < 0.5 ? 'forward' : 'backward';
   const crouch = facing === 'forward' ? 'crouch arms-up' : 'crouch arms-down';
   const takeoff = facing === 'forward' ? 'takeoff forward' : 'takeoff backward';
   const position = pick(rng, POSITIONS);
   const extension = pick(rng, EXTENSIONS);
 
   await hoverPad(page, `stand ${facing}`, rng);
-  await pressPad(page, `stand ${facing}`, between(rng, 0.1, 0.9), between(rng, 0, 0.3));
+  if (sure) await pressPad(page, `stand ${facing}`, 0.9, 0.05);
+  else await pressPad(page, `stand ${facing}`, between(rng, 0.1, 0.9), between(rng, 0, 0.3));
   await waitForStatus(page, 'running', 60_000);
   // each press a moment after the last, as the HUD's simulated time shows it
   const steps: { label: string; after: number; x: () => number; y: () => number }[] = [
     {
       label: crouch,
       after: between(rng, 0.2, 0.4),
-      x: () => between(rng, 0.5, 1),
-      y: () => between(rng, 0, 0.4),
+      x: () => (sure ? 0.95 : between(rng, 0.5, 1)),
+      y: () => (sure ? 0.2 : between(rng, 0, 0.4)),
     },
-    { label: takeoff, after: between(rng, 0.4, 0.6), x: () => rng(), y: () => between(rng, 0.7, 1) },
+    {
+      label: takeoff,
+      after: between(rng, 0.4, 0.6),
+      x: () => (sure ? 0.4 : rng()),
+      y: () => (sure ? 0.95 : between(rng, 0.7, 1)),
+    },
     { label: position, after: between(rng, 0.25, 0.4), x: () => rng(), y: () => rng() },
     { label: extension, after: between(rng, 0.4, 0.9), x: () => rng(), y: () => rng() },
   ];
+  /** s: when the takeoff was pressed (the dive's end is awaited from then on) */
+  let takeoffAt = 0;
   for (const [i, step] of steps.entries()) {
     await hoverPad(page, step.label, rng);
     // the dive ended (in the water) before this press: nothing more to press
@@ -130,15 +153,27 @@ export async function pressDive(page: Page, rng: Rng, options: DiveOptions = {})
       return 'restarted';
     }
     await pressPad(page, step.label, step.x(), step.y());
+    if (step.label === takeoff) takeoffAt = await simTime(page);
   }
-  // the dive runs on to the water; a person would give up on one that does not end
+  // the dive runs on to the water; a person gives up on one that has not ended a few simulated
+  // seconds after the takeoff (the flight from 10 m is under 2 s): the diver came down on the
+  // platform, or never left it
+  const giveUpAt = takeoffAt + GIVE_UP_AFTER_TAKEOFF;
   const ended = await page
-    .waitForFunction(() => window.__ap!.state().status === 'finished', null, { timeout: left(), polling: 50 })
-    .then(() => true)
-    .catch(() => false);
-  if (!ended) {
+    .waitForFunction(
+      (t) => {
+        const s = window.__ap!.state();
+        return s.status === 'finished' ? 'finished' : (s.stats?.time ?? 0) > t ? 'stuck' : false;
+      },
+      giveUpAt,
+      { timeout: left(), polling: 50 },
+    )
+    .then((h) => h.jsonValue())
+    .catch(() => 'stuck');
+  if (ended !== 'finished') {
+    options.onAbandoned?.(await page.evaluate(() => window.__ap!.state().stats));
     await standReady(page);
-    return 'restarted';
+    return 'abandoned';
   }
   await waitForRecording(page, left());
   return 'finished';
