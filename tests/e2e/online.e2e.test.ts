@@ -255,16 +255,20 @@ describe('the online mode in a browser', () => {
     // then the worker says so, the speed it reports drops, and the page tells the user (the
     // notice, on screen within the 3 s it stays up after such a report).
     const behind = samples.filter((s) => s.behind);
+    // (The achieved speed is averaged over the last second, so it shows a drop within a second
+    // of it, not always in the very report: a backlog a second earlier can outweigh a small drop.)
+    const within = (b: { sent: number }, from: number, to: number) =>
+      samples.filter((s) => s.sent >= b.sent + from && s.sent <= b.sent + to);
     for (const b of behind.filter((b) => b.sent <= samples[samples.length - 1].sent - 1)) {
-      expect(b.achieved).toBeLessThan(1);
-      expect(samples.some((s) => s.notice && s.sent >= b.sent && s.sent <= b.sent + 3)).toBe(true);
+      expect(Math.min(...within(b, -1, 1).map((s) => s.achieved))).toBeLessThan(1);
+      expect(within(b, 0, 3).some((s) => s.notice)).toBe(true);
     }
     // Between reports saying behind, none of simulated time may be lost. sent - simulated =
     // start + lag: lag >= 0 is the stepping of the report's tick and any backlog (at most 50 ms
     // by design), so the least value over the first and over the last 2 s of a stretch is the
     // start plus the least lag (~0); time dropped in between raises the end's: that rise is the
     // drift, which must stay within 50 ms (plus one 8 ms worker tick of timer jitter at each end)
-    // over every stretch of at least 6 s the worker called kept up.
+    // over every stretch of at least 4 s the worker called kept up (two 2 s ends).
     const stretches: { sent: number; sim: number }[][] = [[]];
     for (const s of samples) {
       if (s.behind) stretches.push([]);
@@ -273,7 +277,7 @@ describe('the online mode in a browser', () => {
     const least = (st: { sent: number; sim: number }[], from: number, to: number) =>
       Math.min(...st.filter((s) => s.sent >= from && s.sent <= to).map((s) => s.sent - s.sim));
     const measured = stretches
-      .filter((st) => st.length > 1 && st[st.length - 1].sent - st[0].sent >= 6)
+      .filter((st) => st.length > 1 && st[st.length - 1].sent - st[0].sent >= 4)
       .map((st) => {
         const first = st[0].sent;
         const last = st[st.length - 1].sent;
@@ -297,7 +301,7 @@ describe('the online mode in a browser', () => {
                   `over ${m.wallSeconds.toFixed(1)} s kept up simulated time fell behind by ${m.driftMs} ms`,
               )
               .join('; ')
-          : 'no stretch of 6 s kept up: the 50 ms bound was not measurable on this machine now'),
+          : 'no stretch of 4 s kept up: the 50 ms bound was not measurable on this machine now'),
     );
     for (const m of measured) expect(Math.abs(m.driftMs)).toBeLessThan(50 + 16);
     expect(problems).toEqual([]);
