@@ -181,83 +181,17 @@ export class FlatGSSolver extends Solver {
       copy3(S, s + 3, b.wlambda.x, b.wlambda.y, b.wlambda.z);
     }
 
-    const maxIter = this.iterations;
-    const tolSquared = this.tolerance * this.tolerance;
-    let iter = 0;
-    for (iter = 0; iter !== maxIter; iter++) {
-      let deltalambdaTot = 0.0;
-      for (let j = 0; j !== neq; j++) {
-        const r = j * STRIDE;
-        const a = slotA[j];
-        const b = slotB[j];
-        const lambdaj = lambda[j];
-        const kind = kinds[j];
-        const wa0 = S[a + 3];
-        const wa1 = S[a + 4];
-        const wa2 = S[a + 5];
-        const wb0 = S[b + 3];
-        const wb1 = S[b + 4];
-        const wb2 = S[b + 5];
-        const wdotA = wa0 * rows[r + RA] + wa1 * rows[r + RA + 1] + wa2 * rows[r + RA + 2];
-        const wdotB = wb0 * rows[r + RB] + wb1 * rows[r + RB + 1] + wb2 * rows[r + RB + 2];
-        let deltalambda: number;
-        if (kind === ANGULAR) {
-          // spatial parts are zero: G * Wlambda is the two angular dot products (see rowKind)
-          deltalambda = rows[r + INVC] * (rows[r + BS] - (wdotA + wdotB) - rows[r + EPS] * lambdaj);
-          deltalambda = clamp(deltalambda, lambdaj, rows[r + MIN], rows[r + MAX]);
-          lambda[j] = lambdaj + deltalambda;
-          deltalambdaTot += deltalambda > 0.0 ? deltalambda : -deltalambda;
-        } else if (kind !== GENERAL) {
-          // spatial parts -e_k and +e_k: their dot products are -v_k and +v_k (see rowKind)
-          const k = kind - AXIS;
-          const vak = S[a + k];
-          const vbk = S[b + k];
-          deltalambda =
-            rows[r + INVC] * (rows[r + BS] - (-vak + wdotA + (vbk + wdotB)) - rows[r + EPS] * lambdaj);
-          deltalambda = clamp(deltalambda, lambdaj, rows[r + MIN], rows[r + MAX]);
-          lambda[j] = lambdaj + deltalambda;
-          deltalambdaTot += deltalambda > 0.0 ? deltalambda : -deltalambda;
-          S[a + k] = vak - rows[r + MA] * deltalambda;
-          S[b + k] = vbk + rows[r + MB] * deltalambda;
-        } else {
-          const sA0 = rows[r + SA];
-          const sA1 = rows[r + SA + 1];
-          const sA2 = rows[r + SA + 2];
-          const sB0 = rows[r + SB];
-          const sB1 = rows[r + SB + 1];
-          const sB2 = rows[r + SB + 2];
-          const va0 = S[a];
-          const va1 = S[a + 1];
-          const va2 = S[a + 2];
-          const vb0 = S[b];
-          const vb1 = S[b + 1];
-          const vb2 = S[b + 2];
-          // GA.multiplyVectors(vi, wi) + GB.multiplyVectors(vj, wj)
-          const GWlambda =
-            va0 * sA0 + va1 * sA1 + va2 * sA2 + wdotA + (vb0 * sB0 + vb1 * sB1 + vb2 * sB2 + wdotB);
-          deltalambda = rows[r + INVC] * (rows[r + BS] - GWlambda - rows[r + EPS] * lambdaj);
-          deltalambda = clamp(deltalambda, lambdaj, rows[r + MIN], rows[r + MAX]);
-          lambda[j] = lambdaj + deltalambda;
-          deltalambdaTot += deltalambda > 0.0 ? deltalambda : -deltalambda;
-          // addToWlambda (bi and bj differ, so the values read above are still current)
-          const sa = rows[r + MA] * deltalambda;
-          S[a] = va0 + sa * sA0;
-          S[a + 1] = va1 + sa * sA1;
-          S[a + 2] = va2 + sa * sA2;
-          const sb = rows[r + MB] * deltalambda;
-          S[b] = vb0 + sb * sB0;
-          S[b + 1] = vb1 + sb * sB1;
-          S[b + 2] = vb2 + sb * sB2;
-        }
-        S[a + 3] = wa0 + deltalambda * rows[r + IA];
-        S[a + 4] = wa1 + deltalambda * rows[r + IA + 1];
-        S[a + 5] = wa2 + deltalambda * rows[r + IA + 2];
-        S[b + 3] = wb0 + deltalambda * rows[r + IB];
-        S[b + 4] = wb1 + deltalambda * rows[r + IB + 1];
-        S[b + 5] = wb2 + deltalambda * rows[r + IB + 2];
-      }
-      if (deltalambdaTot * deltalambdaTot < tolSquared) break;
-    }
+    const iter = iterate(
+      rows,
+      lambda,
+      kinds,
+      slotA,
+      slotB,
+      S,
+      neq,
+      this.iterations,
+      this.tolerance * this.tolerance,
+    );
 
     for (let i = 0; i !== nbodies; i++) {
       const body = bodies[i];
@@ -413,6 +347,99 @@ export class FlatGSSolver extends Solver {
       gs.equations = [];
     }
   }
+}
+
+/**
+ * GSSolver's iterations on the packed rows (a function of its own, so V8 optimises this hot loop
+ * apart from the packing, whatever the size of solve). Returns the iterations done.
+ */
+function iterate(
+  rows: Float64Array,
+  lambda: Float64Array,
+  kinds: Int32Array,
+  slotA: Int32Array,
+  slotB: Int32Array,
+  S: Float64Array,
+  neq: number,
+  maxIter: number,
+  tolSquared: number,
+): number {
+  let iter = 0;
+  for (iter = 0; iter !== maxIter; iter++) {
+    let deltalambdaTot = 0.0;
+    for (let j = 0; j !== neq; j++) {
+      const r = j * STRIDE;
+      const a = slotA[j];
+      const b = slotB[j];
+      const lambdaj = lambda[j];
+      const kind = kinds[j];
+      const wa0 = S[a + 3];
+      const wa1 = S[a + 4];
+      const wa2 = S[a + 5];
+      const wb0 = S[b + 3];
+      const wb1 = S[b + 4];
+      const wb2 = S[b + 5];
+      const wdotA = wa0 * rows[r + RA] + wa1 * rows[r + RA + 1] + wa2 * rows[r + RA + 2];
+      const wdotB = wb0 * rows[r + RB] + wb1 * rows[r + RB + 1] + wb2 * rows[r + RB + 2];
+      let deltalambda: number;
+      if (kind === ANGULAR) {
+        // spatial parts are zero: G * Wlambda is the two angular dot products (see rowKind)
+        deltalambda = rows[r + INVC] * (rows[r + BS] - (wdotA + wdotB) - rows[r + EPS] * lambdaj);
+        deltalambda = clamp(deltalambda, lambdaj, rows[r + MIN], rows[r + MAX]);
+        lambda[j] = lambdaj + deltalambda;
+        deltalambdaTot += deltalambda > 0.0 ? deltalambda : -deltalambda;
+      } else if (kind !== GENERAL) {
+        // spatial parts -e_k and +e_k: their dot products are -v_k and +v_k (see rowKind)
+        const k = kind - AXIS;
+        const vak = S[a + k];
+        const vbk = S[b + k];
+        deltalambda =
+          rows[r + INVC] * (rows[r + BS] - (-vak + wdotA + (vbk + wdotB)) - rows[r + EPS] * lambdaj);
+        deltalambda = clamp(deltalambda, lambdaj, rows[r + MIN], rows[r + MAX]);
+        lambda[j] = lambdaj + deltalambda;
+        deltalambdaTot += deltalambda > 0.0 ? deltalambda : -deltalambda;
+        S[a + k] = vak - rows[r + MA] * deltalambda;
+        S[b + k] = vbk + rows[r + MB] * deltalambda;
+      } else {
+        const sA0 = rows[r + SA];
+        const sA1 = rows[r + SA + 1];
+        const sA2 = rows[r + SA + 2];
+        const sB0 = rows[r + SB];
+        const sB1 = rows[r + SB + 1];
+        const sB2 = rows[r + SB + 2];
+        const va0 = S[a];
+        const va1 = S[a + 1];
+        const va2 = S[a + 2];
+        const vb0 = S[b];
+        const vb1 = S[b + 1];
+        const vb2 = S[b + 2];
+        // GA.multiplyVectors(vi, wi) + GB.multiplyVectors(vj, wj)
+        const GWlambda =
+          va0 * sA0 + va1 * sA1 + va2 * sA2 + wdotA + (vb0 * sB0 + vb1 * sB1 + vb2 * sB2 + wdotB);
+        deltalambda = rows[r + INVC] * (rows[r + BS] - GWlambda - rows[r + EPS] * lambdaj);
+        deltalambda = clamp(deltalambda, lambdaj, rows[r + MIN], rows[r + MAX]);
+        lambda[j] = lambdaj + deltalambda;
+        deltalambdaTot += deltalambda > 0.0 ? deltalambda : -deltalambda;
+        // addToWlambda (bi and bj differ, so the values read above are still current)
+        const sa = rows[r + MA] * deltalambda;
+        S[a] = va0 + sa * sA0;
+        S[a + 1] = va1 + sa * sA1;
+        S[a + 2] = va2 + sa * sA2;
+        const sb = rows[r + MB] * deltalambda;
+        S[b] = vb0 + sb * sB0;
+        S[b + 1] = vb1 + sb * sB1;
+        S[b + 2] = vb2 + sb * sB2;
+      }
+      S[a + 3] = wa0 + deltalambda * rows[r + IA];
+      S[a + 4] = wa1 + deltalambda * rows[r + IA + 1];
+      S[a + 5] = wa2 + deltalambda * rows[r + IA + 2];
+      S[b + 3] = wb0 + deltalambda * rows[r + IB];
+      S[b + 4] = wb1 + deltalambda * rows[r + IB + 1];
+      S[b + 5] = wb2 + deltalambda * rows[r + IB + 2];
+    }
+    if (deltalambdaTot * deltalambdaTot < tolSquared) break;
+  }
+  return iter;
 }
 
 /** AngularRow.computeB(h): -g a - computeGW() b - computeGiMf() h, its Jacobian (set by setAxis) into rows. */

@@ -83,22 +83,22 @@ export class WorldStepper {
   private internalStep(dt: number): void {
     const world = this.world;
     world.dt = dt;
-    const contacts = world.contacts;
-    const p1 = this.p1;
-    const p2 = this.p2;
-    const bodies = world.bodies;
-    const N = bodies.length;
-    const solver = world.solver;
-    const gravity = world.gravity;
-    const DYNAMIC = Body.DYNAMIC;
-    const constraints = world.constraints;
-    const gx = gravity.x;
-    const gy = gravity.y;
-    const gz = gravity.z;
+    this.applyGravity();
+    for (let i = 0; i !== world.subsystems.length; i++) world.subsystems[i].update();
+    this.findPairs();
+    this.makeContacts();
+    this.addEquations();
+    world.solver.solve(dt, world);
+    world.solver.removeAllEquations();
+    this.integrate(dt);
+  }
 
-    for (let i = 0; i !== N; i++) {
+  private applyGravity(): void {
+    const bodies = this.world.bodies;
+    const { x: gx, y: gy, z: gz } = this.world.gravity;
+    for (let i = 0; i !== bodies.length; i++) {
       const bi = bodies[i];
-      if (bi.type === DYNAMIC) {
+      if (bi.type === Body.DYNAMIC) {
         const f = bi.force;
         const m = bi.mass;
         f.x += m * gx;
@@ -106,12 +106,17 @@ export class WorldStepper {
         f.z += m * gz;
       }
     }
-    for (let i = 0; i !== world.subsystems.length; i++) world.subsystems[i].update();
+  }
 
+  /** The broadphase's pairs, less the constrained pairs with collideConnected == false. */
+  private findPairs(): void {
+    const world = this.world;
+    const p1 = this.p1;
+    const p2 = this.p2;
     p1.length = 0;
     p2.length = 0;
     world.broadphase.collisionPairs(world, p1, p2);
-    // Remove constrained pairs with collideConnected == false
+    const constraints = world.constraints;
     for (let i = 0; i !== constraints.length; i++) {
       const c = constraints[i];
       if (!c.collideConnected) {
@@ -123,8 +128,12 @@ export class WorldStepper {
         }
       }
     }
+  }
 
-    // Contact equations and friction equations of the last step are reused, as cannon does.
+  /** The narrowphase; contact equations and friction equations of the last step are reused, as cannon does. */
+  private makeContacts(): void {
+    const world = this.world;
+    const contacts = world.contacts;
     const oldContacts = this.oldContacts;
     for (let i = 0; i !== contacts.length; i++) oldContacts.push(contacts[i]);
     contacts.length = 0;
@@ -132,7 +141,14 @@ export class WorldStepper {
     for (let i = 0; i !== frictionEquations.length; i++) this.frictionPool.push(frictionEquations[i]);
     frictionEquations.length = 0;
     this.getContacts(contacts, frictionEquations);
+  }
 
+  /** Friction equations, contacts, then every constraint's equations after its update(). */
+  private addEquations(): void {
+    const world = this.world;
+    const solver = world.solver;
+    const frictionEquations = world.frictionEquations;
+    const contacts = world.contacts;
     for (let i = 0; i < frictionEquations.length; i++) solver.addEquation(frictionEquations[i]);
     for (let k = 0; k !== contacts.length; k++) {
       const c = contacts[k];
@@ -145,19 +161,23 @@ export class WorldStepper {
       }
       solver.addEquation(c);
     }
-
+    const constraints = world.constraints;
     for (let i = 0; i !== constraints.length; i++) {
       const c = constraints[i];
       c.update();
       for (let j = 0, n = c.equations.length; j !== n; j++) solver.addEquation(c.equations[j]);
     }
-    solver.solve(dt, world);
-    solver.removeAllEquations();
+  }
 
-    // Damping; pow(1 - 0, dt) is exactly 1 and v * 1 is v, so undamped bodies are left alone.
+  /** Damping, the preStep event, integration, forces cleared, postStep, sleep. */
+  private integrate(dt: number): void {
+    const world = this.world;
+    const bodies = world.bodies;
+    const N = bodies.length;
+    // pow(1 - 0, dt) is exactly 1 and v * 1 is v, so undamped bodies are left alone
     for (let i = 0; i !== N; i++) {
       const bi = bodies[i];
-      if (bi.type & DYNAMIC) {
+      if (bi.type & Body.DYNAMIC) {
         if (bi.linearDamping !== 0) bi.velocity.scale(Math.pow(1.0 - bi.linearDamping, dt), bi.velocity);
         if (bi.angularDamping !== 0) {
           bi.angularVelocity.scale(Math.pow(1.0 - bi.angularDamping, dt), bi.angularVelocity);
