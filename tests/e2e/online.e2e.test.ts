@@ -139,6 +139,13 @@ describe('the online mode in a browser', () => {
     expect(await page.getByTestId('motion-notice').count()).toBe(0);
     await page.waitForTimeout(300);
     await page.screenshot({ path: `${RESULTS_DIR}/result-card.png` });
+    // the card folds to its title line (the entry can be watched again) and opens again
+    const unfolded = (await card.boundingBox())!.height;
+    await card.getByRole('button', { name: 'Fold' }).click();
+    expect(await card.getByText('flight time').isVisible()).toBe(false);
+    expect((await card.boundingBox())!.height).toBeLessThan(unfolded / 2);
+    await card.getByRole('button', { name: 'Show' }).click();
+    expect(await card.getByText('flight time').isVisible()).toBe(true);
     recordMeasurement('pressedDive', { code, name: s.report?.name, entryAngle: s.report?.entryAngle });
     expect(problems).toEqual([]);
     await page.close();
