@@ -4,7 +4,8 @@
  * display's rate), poses the diver and draws. It reads the store with getState/subscribe, never
  * through React; a splash starts when the shown time reaches the water entry. Offline, the previous
  * take (if kept and wanted) is posed at the same time beside it as a ghost, its last frame held
- * once its recording is over. It draws only when
+ * once its recording is over; online, the take last on the timeline races the live dive the same
+ * way, so a retake is seen against the one before it as it happens. It draws only when
  * something changed (the pose, the camera, a splash, the size), paced so a slow renderer leaves
  * the page and the worker time to run.
  */
@@ -161,16 +162,21 @@ export class DiveRenderLoop {
   };
 
   /**
-   * The ghost to draw: the previous take while a recording is replayed offline, if the user wants
-   * it and it is of this diver on the platform shown; its frames are loaded once per take.
+   * The ghost to draw, if the user wants it and it is of this diver on the platform shown: offline
+   * the previous take beside the replayed one, online the take last on the timeline beside the
+   * live dive. Its frames are loaded once per take.
    */
   private followGhost(offline: boolean): void {
     const { driver, scene } = this;
     const takes = this.refiner.takes.getState();
-    const previous = takes.previous;
+    const previous = offline
+      ? showsPrevious(takes)
+        ? takes.previous
+        : null
+      : takes.show
+        ? takes.current
+        : null;
     const wanted =
-      offline &&
-      showsPrevious(takes) &&
       previous !== null &&
       previous.platform === scene.platform &&
       !!driver.geometry &&

@@ -5,7 +5,8 @@
  * result card names both outcomes, past the shorter take's end its last frame is held, screenshots
  * are kept, "Show previous take" hides and shows the ghost, undo makes the edited take the previous
  * one, and opening another demo leaves no previous take. Then two dives pressed online from the
- * same platform: the second is compared with the first. No console errors.
+ * same platform: the first races the second live as its ghost, and the second is compared with the
+ * first. No console errors.
  */
 import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
@@ -189,8 +190,8 @@ describe('the previous take as a ghost', () => {
     expect(await page.evaluate(() => window.__ap!.takes().previous)).toBeNull();
     await page.getByRole('button', { name: 'Dive again' }).click();
     await waitForStatus(page, 'ready');
-    // online again: no ghost while the new dive is under way
-    await expect.poll(async () => (await ghost(page))?.visible ?? false).toBe(false);
+    // online again: the first take races the new dive as its ghost, from its start
+    await expect.poll(async () => (await ghost(page))?.visible ?? false).toBe(true);
     const second = await dive(1.023);
     expect(second).not.toBe(first);
     const takes = await page.evaluate(() => {
