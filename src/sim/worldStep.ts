@@ -22,14 +22,17 @@ import {
   Sphere,
   Vec3,
   World,
-  type Narrowphase,
+  Narrowphase,
 } from 'cannon-es';
+import { sphereBox as fastSphereBox } from './sphereBox';
 
 /**
  * m: the gap beyond which a shape pair is skipped. Far above the rounding of the bounding boxes
  * (~1e-14 m at these coordinates), far below anything that matters physically.
  */
 export const SEPARATION_MARGIN = 1e-6;
+
+const cannonSphereBox = (Narrowphase.prototype as unknown as Record<string, Resolver>).sphereBox;
 
 const preStepEvent = { type: 'preStep' };
 const postStepEvent = { type: 'postStep' };
@@ -259,8 +262,10 @@ export class WorldStepper {
           }
           state.currentContactMaterial =
             shapeContactMaterial || bodyContactMaterial || world.defaultContactMaterial;
-          const resolver = resolvers[si.type | sj.type];
-          if (resolver) {
+          const found = resolvers[si.type | sj.type];
+          if (found) {
+            // the sole spheres on the platform: cannon's sphere-box test without its temporaries
+            const resolver = found === cannonSphereBox ? (fastSphereBox as Resolver) : found;
             let retval: boolean | void = false;
             if (si.type < sj.type) {
               retval = resolver.call(np, si, sj, xi, xj, qi, qj, bi, bj, si, sj, justTest);

@@ -1,0 +1,211 @@
+/**
+ * Sphere-box contact (a foot's sole sphere on the platform), the common case of cannon-es 0.20.0's
+ * Narrowphase.sphereBox without its temporary vectors and pool: the sphere's centre above one of
+ * the box's faces, within its radius of it. Every operation is cannon's, in its order (the side
+ * normals as Box.getSideNormals and Quaternion.vmult make them, Vec3.length, normalize, dot,
+ * scale, vadd, vsub), so the contact is bit for bit cannon's. When no face is penetrated (a corner
+ * or an edge touches, or nothing) cannon's own sphereBox runs, which finds the same no-face result
+ * and goes on to its corner and edge tests.
+ */
+import type {
+  Body,
+  Box,
+  ContactEquation,
+  FrictionEquation,
+  Narrowphase,
+  Quaternion,
+  Shape,
+  Sphere,
+  Vec3,
+} from 'cannon-es';
+
+/** the box's six side vectors in world axes (x y z each): +x, +y, +z, -x, -y, -z half extents */
+const sides = new Float64Array(18);
+
+interface NarrowphaseInternals {
+  result: ContactEquation[];
+  frictionResult: FrictionEquation[];
+  createContactEquation(bi: Body, bj: Body, si: Shape, sj: Shape, rsi: Shape, rsj: Shape): ContactEquation;
+  createFrictionEquationsFromContact(c: ContactEquation, out: FrictionEquation[]): boolean;
+  sphereBox(
+    si: Shape,
+    sj: Shape,
+    xi: Vec3,
+    xj: Vec3,
+    qi: Quaternion,
+    qj: Quaternion,
+    bi: Body,
+    bj: Body,
+    rsi: Shape,
+    rsj: Shape,
+    justTest: boolean,
+  ): boolean | void;
+}
+
+/** side k = q * v, as Quaternion.vmult computes it */
+function setSide(k: number, q: Quaternion, x: number, y: number, z: number): void {
+  const qx = q.x;
+  const qy = q.y;
+  const qz = q.z;
+  const qw = q.w;
+  const ix = qw * x + qy * z - qz * y;
+  const iy = qw * y + qz * x - qx * z;
+  const iz = qw * z + qx * y - qy * x;
+  const iw = -qx * x - qy * y - qz * z;
+  const o = 3 * k;
+  sides[o] = ix * qw + iw * -qx + iy * -qz - iz * -qy;
+  sides[o + 1] = iy * qw + iw * -qy + iz * -qx - ix * -qz;
+  sides[o + 2] = iz * qw + iw * -qz + ix * -qy - iy * -qx;
+}
+
+/** Narrowphase.sphereBox with the same arguments (si the sphere, sj the box). */
+export function sphereBox(
+  this: Narrowphase,
+  si: Shape,
+  sj: Shape,
+  xi: Vec3,
+  xj: Vec3,
+  qi: Quaternion,
+  qj: Quaternion,
+  bi: Body,
+  bj: Body,
+  rsi: Shape,
+  rsj: Shape,
+  justTest: boolean,
+): boolean | void {
+  const n = this as unknown as NarrowphaseInternals;
+  if (justTest) return n.sphereBox(si, sj, xi, xj, qi, qj, bi, bj, rsi, rsj, justTest);
+  const btsx = xi.x - xj.x;
+  const btsy = xi.y - xj.y;
+  const btsz = xi.z - xj.z;
+  const ex = (sj as Box).halfExtents;
+  setSide(0, qj, ex.x, 0, 0);
+  setSide(1, qj, 0, ex.y, 0);
+  setSide(2, qj, 0, 0, ex.z);
+  setSide(3, qj, -ex.x, 0, 0);
+  setSide(4, qj, 0, -ex.y, 0);
+  setSide(5, qj, 0, 0, -ex.z);
+  const R = (si as Sphere).radius;
+
+  let sideH = 0;
+  let sidePenetrations = 0;
+  let sideDot1 = 0;
+  let sideDot2 = 0;
+  let sideDistance = -1; // cannon's null: no side yet (a distance is never negative)
+  let nsx = 0;
+  let nsy = 0;
+  let nsz = 0;
+  let ns1x = 0;
+  let ns1y = 0;
+  let ns1z = 0;
+  let ns2x = 0;
+  let ns2y = 0;
+  let ns2z = 0;
+  for (let idx = 0; idx !== 6; idx++) {
+    const o = 3 * idx;
+    const h = length(o);
+    normalize(o, 0);
+    const x = unit[0];
+    const y = unit[1];
+    const z = unit[2];
+    const dot = btsx * x + btsy * y + btsz * z;
+    if (dot < h + R && dot > 0) {
+      const o1 = 3 * ((idx + 1) % 3);
+      const o2 = 3 * ((idx + 2) % 3);
+      const h1 = length(o1);
+      const h2 = length(o2);
+      normalize(o1, 3);
+      normalize(o2, 6);
+      const x1 = unit[3];
+      const y1 = unit[4];
+      const z1 = unit[5];
+      const x2 = unit[6];
+      const y2 = unit[7];
+      const z2 = unit[8];
+      const dot1 = btsx * x1 + btsy * y1 + btsz * z1;
+      const dot2 = btsx * x2 + btsy * y2 + btsz * z2;
+      if (dot1 < h1 && dot1 > -h1 && dot2 < h2 && dot2 > -h2) {
+        const dist = Math.abs(dot - h - R);
+        if (sideDistance < 0 || dist < sideDistance) {
+          sideDistance = dist;
+          sideDot1 = dot1;
+          sideDot2 = dot2;
+          sideH = h;
+          nsx = x;
+          nsy = y;
+          nsz = z;
+          ns1x = x1;
+          ns1y = y1;
+          ns1z = z1;
+          ns2x = x2;
+          ns2y = y2;
+          ns2z = z2;
+          sidePenetrations++;
+        }
+      }
+    }
+  }
+  if (sidePenetrations === 0) return n.sphereBox(si, sj, xi, xj, qi, qj, bi, bj, rsi, rsj, justTest);
+
+  const r = n.createContactEquation(bi, bj, si, sj, rsi, rsj);
+  const ri = r.ri;
+  const rj = r.rj;
+  // ri = ns * -R (Vec3.scale); ni = -ns
+  ri.x = -R * nsx;
+  ri.y = -R * nsy;
+  ri.z = -R * nsz;
+  r.ni.x = -nsx;
+  r.ni.y = -nsy;
+  r.ni.z = -nsz;
+  // rj = ns h + ns1 dot1 + ns2 dot2, added as vadd adds (argument first)
+  const ax = sideH * nsx;
+  const ay = sideH * nsy;
+  const az = sideH * nsz;
+  const bx = ns1x * sideDot1;
+  const by = ns1y * sideDot1;
+  const bz = ns1z * sideDot1;
+  const sx = bx + ax;
+  const sy = by + ay;
+  const sz = bz + az;
+  rj.x = ns2x * sideDot2 + sx;
+  rj.y = ns2y * sideDot2 + sy;
+  rj.z = ns2z * sideDot2 + sz;
+  // relative to the bodies: ri + xi - bi.position, rj + xj - bj.position
+  ri.x = xi.x + ri.x - bi.position.x;
+  ri.y = xi.y + ri.y - bi.position.y;
+  ri.z = xi.z + ri.z - bi.position.z;
+  rj.x = xj.x + rj.x - bj.position.x;
+  rj.y = xj.y + rj.y - bj.position.y;
+  rj.z = xj.z + rj.z - bj.position.z;
+  n.result.push(r);
+  n.createFrictionEquationsFromContact(r, n.frictionResult);
+}
+
+/** normalized side vectors: the face's and its two neighbours' */
+const unit = new Float64Array(9);
+
+/** Vec3.length of side vector o */
+function length(o: number): number {
+  const x = sides[o];
+  const y = sides[o + 1];
+  const z = sides[o + 2];
+  return Math.sqrt(x * x + y * y + z * z);
+}
+
+/** Vec3.normalize of side vector o into unit[u..]: times 1 / length, or zero. */
+function normalize(o: number, u: number): void {
+  const x = sides[o];
+  const y = sides[o + 1];
+  const z = sides[o + 2];
+  const n = Math.sqrt(x * x + y * y + z * z);
+  if (n > 0.0) {
+    const invN = 1 / n;
+    unit[u] = x * invN;
+    unit[u + 1] = y * invN;
+    unit[u + 2] = z * invN;
+  } else {
+    unit[u] = 0;
+    unit[u + 1] = 0;
+    unit[u + 2] = 0;
+  }
+}
