@@ -1,0 +1,105 @@
+/**
+ * The world stepper and its sphere-box test against cannon-es itself: the same scene stepped by
+ * World.step(dt) and by WorldStepper must stay bit-identical (Object.is on every number), with
+ * spheres and boxes, rotated and not, dropped onto an axis-aligned box (the pairs the stepper's
+ * separation filter and its sphere-box face case handle) and onto a rotated one (never filtered).
+ */
+import { describe, expect, it } from 'vitest';
+import { Body, Box, Sphere, Vec3, World } from 'cannon-es';
+import { WorldStepper } from '../../src/sim/worldStep';
+
+/** a small deterministic generator (mulberry32), so a failure can be replayed */
+function random(seed: number): () => number {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+function scene(seed: number, groundTilt: number): World {
+  const rnd = random(seed);
+  const world = new World({ gravity: new Vec3(0, -9.81, 0) });
+  const ground = new Body({ mass: 0, type: Body.STATIC });
+  ground.addShape(new Box(new Vec3(2, 0.2, 2)));
+  ground.position.set(0, -0.2, 0);
+  if (groundTilt !== 0) ground.quaternion.setFromAxisAngle(new Vec3(1, 0, 0), groundTilt);
+  world.addBody(ground);
+  for (let i = 0; i < 12; i++) {
+    const body = new Body({ mass: 0.5 + rnd() * 3 });
+    if (i % 3 === 0)
+      body.addShape(new Box(new Vec3(0.05 + 0.1 * rnd(), 0.05 + 0.1 * rnd(), 0.05 + 0.1 * rnd())));
+    else body.addShape(new Sphere(0.03 + 0.1 * rnd()));
+    // a body with two spheres, as a foot's sole
+    if (i % 4 === 1) body.addShape(new Sphere(0.02 + 0.03 * rnd()), new Vec3(0.1, -0.05, 0.08));
+    body.position.set(3.6 * rnd() - 1.8, 0.05 + 0.6 * rnd(), 3.6 * rnd() - 1.8);
+    body.quaternion.setFromEuler(6 * rnd(), 6 * rnd(), 6 * rnd());
+    body.velocity.set(rnd() - 0.5, -rnd(), rnd() - 0.5);
+    body.angularVelocity.set(4 * rnd() - 2, 4 * rnd() - 2, 4 * rnd() - 2);
+    world.addBody(body);
+  }
+  return world;
+}
+
+function state(world: World): number[] {
+  const out: number[] = [];
+  for (const b of world.bodies) {
+    const { position: p, quaternion: q, velocity: v, angularVelocity: w } = b;
+    out.push(p.x, p.y, p.z, q.x, q.y, q.z, q.w, v.x, v.y, v.z, w.x, w.y, w.z);
+  }
+  for (const c of world.contacts)
+    out.push(c.ri.x, c.ri.y, c.ri.z, c.rj.x, c.rj.y, c.rj.z, c.ni.x, c.ni.y, c.ni.z);
+  out.push(world.contacts.length, world.time);
+  return out;
+}
+
+function firstDifference(a: readonly number[], b: readonly number[]): number {
+  if (a.length !== b.length) return Math.min(a.length, b.length);
+  for (let i = 0; i !== a.length; i++) if (!Object.is(a[i], b[i])) return i;
+  return -1;
+}
+
+describe('WorldStepper', () => {
+  for (const [name, tilt] of [
+    ['an axis-aligned ground box', 0],
+    ['a tilted ground box', 0.2],
+  ] as const) {
+    it(`steps bodies falling onto ${name} bit for bit as World.step`, () => {
+      for (const seed of [1, 2, 3]) {
+        const a = scene(seed, tilt);
+        const b = scene(seed, tilt);
+        const stepper = new WorldStepper(b);
+        let touched = 0;
+        for (let k = 0; k < 600; k++) {
+          a.step(0.002);
+          stepper.step(0.002);
+          touched += a.contacts.length;
+          const d = firstDifference(state(a), state(b));
+          expect(d, `seed ${seed}, step ${k}`).toBe(-1);
+        }
+        // the test is only worth something if contacts happened
+        expect(touched).toBeGreaterThan(1000);
+      }
+    });
+  }
+
+  it('leaves out only pairs further apart than the margin', () => {
+    const world = scene(4, 0);
+    const stepper = new WorldStepper(world);
+    const high = new Body({ mass: 1 });
+    high.addShape(new Sphere(0.1));
+    // 1 mm above the ground's top face: no contact either way
+    high.position.set(0, 0.101, 0);
+    world.addBody(high);
+    stepper.step(0.001);
+    expect(world.contacts.some((c) => c.bi === high || c.bj === high)).toBe(false);
+    // sunk 1 mm into it: a contact
+    high.position.set(0, 0.099, 0);
+    high.velocity.setZero();
+    stepper.step(0.001);
+    expect(world.contacts.some((c) => c.bi === high || c.bj === high)).toBe(true);
+  });
+});
