@@ -131,15 +131,15 @@ export class FlatGSSolver extends Solver {
       const fa = 6 * slotA[i];
       const fb = 6 * slotB[i];
       const ctor = c.constructor;
-      let B: number;
+      // (each writes B into rows[r + BS] itself: a returned double would be boxed on the heap)
       if (ctor === ContactEquation) {
-        B = this.contactB(c as unknown as ContactEquation, rows, r, F, fa, fb, h);
+        contactB(c as unknown as ContactEquation, rows, r, F, fa, fb, h);
       } else if (ctor === FrictionEquation) {
-        B = this.frictionB(c as unknown as FrictionEquation, rows, r, F, fa, fb, h);
+        frictionB(c as unknown as FrictionEquation, rows, r, F, fa, fb, h);
       } else if (ctor === AngularRow) {
-        B = angularB(c as unknown as AngularRow, rows, r, F, fa, fb, h);
+        angularB(c as unknown as AngularRow, rows, r, F, fa, fb, h);
       } else {
-        B = c.computeB(h);
+        rows[r + BS] = c.computeB(h);
         const GA = c.jacobianElementA;
         const GB = c.jacobianElementB;
         copy3(rows, r + SA, GA.spatial.x, GA.spatial.y, GA.spatial.z);
@@ -147,7 +147,6 @@ export class FlatGSSolver extends Solver {
         copy3(rows, r + SB, GB.spatial.x, GB.spatial.y, GB.spatial.z);
         copy3(rows, r + RB, GB.rotational.x, GB.rotational.y, GB.rotational.z);
       }
-      rows[r + BS] = B;
       vmult(rows, r + IA, bi.invInertiaWorldSolve.elements, rows, r + RA);
       vmult(rows, r + IB, bj.invInertiaWorldSolve.elements, rows, r + RB);
       // computeC: computeGiMGt() + eps, where computeGiMGt dots invI * rotational (IA, IB above)
@@ -225,88 +224,6 @@ export class FlatGSSolver extends Solver {
     const invDt = 1 / h;
     for (let i = 0; i !== neq; i++) equations[i].multiplier = lambda[i] * invDt;
     return iter;
-  }
-
-  /** ContactEquation.computeB(h): its Jacobian into rows[r..], and B. */
-  private contactB(
-    c: ContactEquation,
-    rows: Float64Array,
-    r: number,
-    F: Float64Array,
-    fa: number,
-    fb: number,
-    h: number,
-  ): number {
-    const bi = c.bi;
-    const bj = c.bj;
-    const ri = c.ri;
-    const rj = c.rj;
-    const n = c.ni;
-    const nx = n.x;
-    const ny = n.y;
-    const nz = n.z;
-    // rixn = ri x n, rjxn = rj x n (Vec3.cross)
-    const rixnx = ri.y * nz - ri.z * ny;
-    const rixny = ri.z * nx - ri.x * nz;
-    const rixnz = ri.x * ny - ri.y * nx;
-    const rjxnx = rj.y * nz - rj.z * ny;
-    const rjxny = rj.z * nx - rj.x * nz;
-    const rjxnz = rj.x * ny - rj.y * nx;
-    // G = [ -n  -rixn  n  rjxn ]
-    copy3(rows, r + SA, -nx, -ny, -nz);
-    copy3(rows, r + RA, -rixnx, -rixny, -rixnz);
-    copy3(rows, r + SB, nx, ny, nz);
-    copy3(rows, r + RB, rjxnx, rjxny, rjxnz);
-    // g = n . (xj + rj - xi - ri), summed as penetrationVec is built
-    const xi = bi.position;
-    const xj = bj.position;
-    const px = xj.x + rj.x - xi.x - ri.x;
-    const py = xj.y + rj.y - xi.y - ri.y;
-    const pz = xj.z + rj.z - xi.z - ri.z;
-    const g = nx * px + ny * py + nz * pz;
-    const ePlusOne = c.restitution + 1;
-    const vi = bi.velocity;
-    const vj = bj.velocity;
-    const wi = bi.angularVelocity;
-    const wj = bj.angularVelocity;
-    const GW =
-      ePlusOne * (vj.x * nx + vj.y * ny + vj.z * nz) -
-      ePlusOne * (vi.x * nx + vi.y * ny + vi.z * nz) +
-      (wj.x * rjxnx + wj.y * rjxny + wj.z * rjxnz) -
-      (wi.x * rixnx + wi.y * rixny + wi.z * rixnz);
-    const GiMf = giMf(rows, r, F, fa, fb);
-    return -g * c.a - GW * c.b - h * GiMf;
-  }
-
-  /** FrictionEquation.computeB(h): its Jacobian into rows[r..], and B (g is always zero). */
-  private frictionB(
-    c: FrictionEquation,
-    rows: Float64Array,
-    r: number,
-    F: Float64Array,
-    fa: number,
-    fb: number,
-    h: number,
-  ): number {
-    const ri = c.ri;
-    const rj = c.rj;
-    const t = c.t;
-    const tx = t.x;
-    const ty = t.y;
-    const tz = t.z;
-    const rixtx = ri.y * tz - ri.z * ty;
-    const rixty = ri.z * tx - ri.x * tz;
-    const rixtz = ri.x * ty - ri.y * tx;
-    const rjxtx = rj.y * tz - rj.z * ty;
-    const rjxty = rj.z * tx - rj.x * tz;
-    const rjxtz = rj.x * ty - rj.y * tx;
-    copy3(rows, r + SA, -tx, -ty, -tz);
-    copy3(rows, r + RA, -rixtx, -rixty, -rixtz);
-    copy3(rows, r + SB, tx, ty, tz);
-    copy3(rows, r + RB, rjxtx, rjxty, rjxtz);
-    const GW = gw(rows, r, c.bi, c.bj);
-    const GiMf = giMf(rows, r, F, fa, fb);
-    return -GW * c.b - h * GiMf;
   }
 
   /** The body's slot: its index in world.bodies, else a slot after them. */
@@ -442,7 +359,89 @@ function iterate(
   return iter;
 }
 
-/** AngularRow.computeB(h): -g a - computeGW() b - computeGiMf() h, its Jacobian (set by setAxis) into rows. */
+/** ContactEquation.computeB(h): its Jacobian and B into rows[r..]. */
+function contactB(
+  c: ContactEquation,
+  rows: Float64Array,
+  r: number,
+  F: Float64Array,
+  fa: number,
+  fb: number,
+  h: number,
+): void {
+  const bi = c.bi;
+  const bj = c.bj;
+  const ri = c.ri;
+  const rj = c.rj;
+  const n = c.ni;
+  const nx = n.x;
+  const ny = n.y;
+  const nz = n.z;
+  // rixn = ri x n, rjxn = rj x n (Vec3.cross)
+  const rixnx = ri.y * nz - ri.z * ny;
+  const rixny = ri.z * nx - ri.x * nz;
+  const rixnz = ri.x * ny - ri.y * nx;
+  const rjxnx = rj.y * nz - rj.z * ny;
+  const rjxny = rj.z * nx - rj.x * nz;
+  const rjxnz = rj.x * ny - rj.y * nx;
+  // G = [ -n  -rixn  n  rjxn ]
+  copy3(rows, r + SA, -nx, -ny, -nz);
+  copy3(rows, r + RA, -rixnx, -rixny, -rixnz);
+  copy3(rows, r + SB, nx, ny, nz);
+  copy3(rows, r + RB, rjxnx, rjxny, rjxnz);
+  // g = n . (xj + rj - xi - ri), summed as penetrationVec is built
+  const xi = bi.position;
+  const xj = bj.position;
+  const px = xj.x + rj.x - xi.x - ri.x;
+  const py = xj.y + rj.y - xi.y - ri.y;
+  const pz = xj.z + rj.z - xi.z - ri.z;
+  const g = nx * px + ny * py + nz * pz;
+  const ePlusOne = c.restitution + 1;
+  const vi = bi.velocity;
+  const vj = bj.velocity;
+  const wi = bi.angularVelocity;
+  const wj = bj.angularVelocity;
+  const GW =
+    ePlusOne * (vj.x * nx + vj.y * ny + vj.z * nz) -
+    ePlusOne * (vi.x * nx + vi.y * ny + vi.z * nz) +
+    (wj.x * rjxnx + wj.y * rjxny + wj.z * rjxnz) -
+    (wi.x * rixnx + wi.y * rixny + wi.z * rixnz);
+  const GiMf = giMf(rows, r, F, fa, fb);
+  rows[r + BS] = -g * c.a - GW * c.b - h * GiMf;
+}
+
+/** FrictionEquation.computeB(h): its Jacobian and B into rows[r..] (g is always zero). */
+function frictionB(
+  c: FrictionEquation,
+  rows: Float64Array,
+  r: number,
+  F: Float64Array,
+  fa: number,
+  fb: number,
+  h: number,
+): void {
+  const ri = c.ri;
+  const rj = c.rj;
+  const t = c.t;
+  const tx = t.x;
+  const ty = t.y;
+  const tz = t.z;
+  const rixtx = ri.y * tz - ri.z * ty;
+  const rixty = ri.z * tx - ri.x * tz;
+  const rixtz = ri.x * ty - ri.y * tx;
+  const rjxtx = rj.y * tz - rj.z * ty;
+  const rjxty = rj.z * tx - rj.x * tz;
+  const rjxtz = rj.x * ty - rj.y * tx;
+  copy3(rows, r + SA, -tx, -ty, -tz);
+  copy3(rows, r + RA, -rixtx, -rixty, -rixtz);
+  copy3(rows, r + SB, tx, ty, tz);
+  copy3(rows, r + RB, rjxtx, rjxty, rjxtz);
+  const GW = gw(rows, r, c.bi, c.bj);
+  const GiMf = giMf(rows, r, F, fa, fb);
+  rows[r + BS] = -GW * c.b - h * GiMf;
+}
+
+/** AngularRow.computeB(h): -g a - computeGW() b - computeGiMf() h and its Jacobian (set by setAxis) into rows. */
 function angularB(
   c: AngularRow,
   rows: Float64Array,
@@ -451,14 +450,14 @@ function angularB(
   fa: number,
   fb: number,
   h: number,
-): number {
+): void {
   const GA = c.jacobianElementA;
   const GB = c.jacobianElementB;
   copy3(rows, r + SA, GA.spatial.x, GA.spatial.y, GA.spatial.z);
   copy3(rows, r + RA, GA.rotational.x, GA.rotational.y, GA.rotational.z);
   copy3(rows, r + SB, GB.spatial.x, GB.spatial.y, GB.spatial.z);
   copy3(rows, r + RB, GB.rotational.x, GB.rotational.y, GB.rotational.z);
-  return -c.g * c.a - gw(rows, r, c.bi, c.bj) * c.b - giMf(rows, r, F, fa, fb) * h;
+  rows[r + BS] = -c.g * c.a - gw(rows, r, c.bi, c.bj) * c.b - giMf(rows, r, F, fa, fb) * h;
 }
 
 /** Equation.computeGW from the Jacobian in rows[r..]: GA.multiplyVectors(vi, wi) + GB.multiplyVectors(vj, wj). */
