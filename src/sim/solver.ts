@@ -2,18 +2,21 @@
  * A drop-in replacement for cannon-es's GSSolver that gives bit-identical results faster. GSSolver's
  * inner loop calls Equation.computeGWlambda and addToWlambda, which go through Vec3 and Mat3 methods,
  * for every equation in every iteration (~100 rows, 10 iterations, every 1 ms step: ~40 % of the
- * simulation's time in profiles). Here, once per solve, each equation's B and C come from its own
- * computeB(h) and computeC() (as in GSSolver, so subclasses keep their right-hand sides), its Jacobian
- * and the products that do not change during the iterations are copied into flat arrays, and the
- * iterations run on flat vlambda/wlambda arrays, written back to the bodies at the end.
+ * simulation's time in profiles). Here, once per solve, each equation's B and C are computed (for
+ * ContactEquation, FrictionEquation and AngularRow in this file, with their computeB/computeC's
+ * operations in their order and each body's invMass f and invI tau computed once; any other class
+ * through its own computeB(h) and computeC()), its Jacobian and the products that do not change
+ * during the iterations are copied into flat arrays, and the iterations run on flat vlambda/wlambda
+ * arrays, written back to the bodies at the end.
  *
  * Every floating-point operation is GSSolver's, in the same order: G * Wlambda is summed as
  * ((sA.vi + rA.wi) + (sB.vj + rB.wj)) with each dot product x + y + z; the linear update is
  * v + (invMass * dlambda) * spatial (invMass * spatial is NOT precomputed: that would re-associate),
  * the angular one w + dlambda * (invI * rotational), with invI * rotational computed as Mat3.vmult
- * does. Equations that override computeGWlambda or addToWlambda, or act on one body twice, are solved
- * by a plain GSSolver. Measured on the standing diver: the iterations ~1.35x faster, a step ~1.08x
- * (V8 already inlines the Vec3 calls; Gauss-Seidel's serial data flow is what remains).
+ * does; products with Jacobian entries that are exactly 0 or +-1 are left out where that provably
+ * changes no value (rowKind). Equations that override computeGWlambda or addToWlambda, or act on one
+ * body twice, are solved by a plain GSSolver. The iterations run near the latency of Gauss-Seidel's
+ * serial data flow (~20 ns a row on this machine); the packing costs about as much.
  */
 import { Body, ContactEquation, Equation, FrictionEquation, GSSolver, Solver, World } from 'cannon-es';
 import { AngularRow } from './rows';
