@@ -41,7 +41,7 @@ const CASES: Case[] = [
     until: 10,
   },
   { name: '105B from 5 m', doc: motion('105b.json') },
-  { name: '107C from 10 m', doc: motion('107c-10m.json') },
+  { name: '107C from 10 m', doc: motion('107c.json') },
 ];
 
 function timeOnce(c: Case): { simulated: number; wall: number } {
