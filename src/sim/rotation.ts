@@ -39,6 +39,41 @@ export function composeRotation(q: Quaternion, axes: readonly Axis[], angles: Ar
   return q;
 }
 
+const IDENTITY = new Quaternion(0, 0, 0, 1);
+
+/**
+ * composeRotation for one fixed list of axes, keeping its partial products: when the leading angles
+ * are the ones of the last call (Object.is, so -0 and 0 differ), their products are reused. The
+ * rest is computed with composeRotation's own operations on the same numbers, so the quaternion is
+ * the same bit for bit; a joint whose targets stay put (a held pose) then needs no sin or cos.
+ */
+export class ComposedRotation {
+  private readonly prefix: Quaternion[];
+  private readonly angles: Float64Array;
+  /** how many leading angles (and products) are known */
+  private known = 0;
+
+  constructor(readonly axes: readonly Axis[]) {
+    this.prefix = axes.map(() => new Quaternion());
+    this.angles = new Float64Array(axes.length);
+  }
+
+  /** R_axes[0](angles[0]) R_axes[1](angles[1]) ..., as composeRotation; do not modify the result. */
+  of(angles: ArrayLike<number>): Quaternion {
+    const n = this.axes.length;
+    let i = 0;
+    while (i < this.known && Object.is(this.angles[i], angles[i])) i++;
+    for (; i < n; i++) {
+      // composeRotation: q starts as (0, 0, 0, 1), then q = q * R_i
+      setAxisRotation(tmpQ, this.axes[i], angles[i]);
+      (i === 0 ? IDENTITY : this.prefix[i - 1]).mult(tmpQ, this.prefix[i]);
+      this.angles[i] = angles[i];
+    }
+    this.known = n;
+    return this.prefix[n - 1];
+  }
+}
+
 /** Rotation vector of q (axis times angle, rad), the shorter way round. */
 export function logRotation(q: Quaternion, out: Vec3): Vec3 {
   let { x, y, z, w } = q;

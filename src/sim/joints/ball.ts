@@ -4,14 +4,14 @@
  * target child frame, and each PD row acts about one of the target child frame's axes, so each
  * axis keeps its own gains (e.g. the thigh's weak twist about its own long axis).
  */
-import { composeRotation, component, logRotation, relativeRotation, UNIT } from '../rotation';
+import { component, logRotation, relativeRotation, UNIT } from '../rotation';
 import { scratch, type Joint } from './joint';
 
 export function updateBallRows(joint: Joint): void {
-  const { rel, target, err, frame, e, a } = scratch;
+  const { rel, err, frame, e, a } = scratch;
   const qp = joint.parent.quaternion;
   relativeRotation(qp, joint.child.quaternion, rel);
-  composeRotation(target, joint.dofAxes, joint.targets);
+  const target = joint.targetRotation.of(joint.targets);
   relativeRotation(target, rel, err);
   logRotation(err, e);
   qp.mult(target, frame);

@@ -7,7 +7,7 @@
  */
 import { Body, Constraint, PointToPointConstraint, Quaternion, Vec3 } from 'cannon-es';
 import { AngularRow, HARD_ROW_RELAXATION, HARD_ROW_STIFFNESS } from '../rows';
-import type { Axis } from '../rotation';
+import { ComposedRotation, type Axis } from '../rotation';
 
 export type JointKind = 'ball' | 'universal' | 'hinge';
 
@@ -31,6 +31,8 @@ export class Joint extends Constraint {
   readonly targets: Float64Array;
   /** measured joint coordinates (rad) at the last update */
   readonly angles: Float64Array;
+  /** the target orientation of the child relative to the parent, composed from targets */
+  readonly targetRotation: ComposedRotation;
   /** the pivot in each body's frame (m) */
   readonly pivotA: Vec3;
   readonly pivotB: Vec3;
@@ -67,6 +69,7 @@ export class Joint extends Constraint {
     });
     this.targets = new Float64Array(dofAxes.length);
     this.angles = new Float64Array(dofAxes.length);
+    this.targetRotation = new ComposedRotation(dofAxes);
     this.equations.push(...this.point.equations, ...this.pdRows, ...this.lockRows);
   }
 
@@ -95,7 +98,6 @@ export function wrapAngle(a: number): number {
 
 export const scratch = {
   rel: new Quaternion(),
-  target: new Quaternion(),
   err: new Quaternion(),
   frame: new Quaternion(),
   e: new Vec3(),
