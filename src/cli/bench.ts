@@ -4,8 +4,10 @@
  * warmed up (V8 needs a few simulated seconds to optimise), then run several times; the median is
  * printed beside the thesis's figure (ODE on a 2004 Pentium 4). Then the wall time of a 21-sample
  * timing optimization of a 5 m dive's last event (101A and 105B), on one thread and on a pool of
- * worker threads, against the goal of 1.5 s, with the machine's load at the time (the numbers are
- * only as quiet as the machine). The last line is one JSON object.
+ * worker threads, against the goal of 1.5 s, with the machine's load at the time (the wall times
+ * are only as quiet as the machine: with other programs running, the kernel's per-session CPU
+ * shares can give the whole process one core's share or less, threads or not), and the same pool
+ * replayed on dedicated cores from each simulation's CPU time. The last line is one JSON object.
  */
 import { readFileSync } from 'node:fs';
 import { parseMotionJson, type MotionDocument } from '../motion/document';
@@ -14,6 +16,7 @@ import { diveInput } from '../analysis/report';
 import { optimizeEvent } from '../analysis/optimize';
 import { nodeOptimizerPool } from '../worker/optimizerNode';
 import { poolSizeFor } from '../analysis/optimizePool';
+import { virtualPoolRun } from '../worker/optimizerVirtual';
 import { availableParallelism, loadavg } from 'node:os';
 
 const RUNS = 5;
@@ -115,6 +118,17 @@ try {
   pool.close();
 }
 
+// The same pool on dedicated cores: replayed in virtual time with each simulation's measured CPU
+// time (src/worker/optimizerVirtual.ts), the machine's other programs left out of the figure.
+const replayed: Record<string, number> = {};
+for (const c of optimizeCases) {
+  await virtualPoolRun(workers, c.platform, c.events, c.last, 't', { samples: 21 }); // warm-up
+  const runs: number[] = [];
+  for (let k = 0; k < 3; k++)
+    runs.push((await virtualPoolRun(workers, c.platform, c.events, c.last, 't', { samples: 21 })).seconds);
+  replayed[c.file] = median(runs);
+}
+
 const GOAL = 1.5;
 const load = loadavg()[0];
 console.log(
@@ -126,12 +140,13 @@ console.log(
 console.log(`|---|---|---|---|---|`);
 for (const c of optimizeCases)
   console.log(
-    `| ${c.file} | ${oneThread[c.file].toFixed(2)} | ${onPool[c.file].toFixed(2)} | ${simulations[c.file]} | ${onPool[c.file] <= GOAL ? 'met' : 'not met'} |`,
+    `| ${c.file} | ${oneThread[c.file].toFixed(2)} | ${onPool[c.file].toFixed(2)} (${simulations[c.file]} simulations) | ${onPool[c.file] <= GOAL ? 'met' : 'not met'} | ${replayed[c.file].toFixed(2)} | ${replayed[c.file] <= GOAL ? 'met' : 'not met'} |`,
   );
 console.log(
   `(the app's own pool here would be ${poolSizeFor(workers)} worker${poolSizeFor(workers) === 1 ? ', about the one-thread figure' : 's'}: every core but the page's)`,
 );
 const worst = Math.max(...optimizeCases.map((c) => onPool[c.file]));
+const worstReplayed = Math.max(...optimizeCases.map((c) => replayed[c.file]));
 console.log(
   JSON.stringify({
     diving: Number((totalSimulated / totalWall).toFixed(2)),
@@ -140,7 +155,12 @@ console.log(
     [`optimize 21 samples (s, ${workers} workers)`]: Number(onPool['101a.json'].toFixed(3)),
     'optimize 105B 21 samples (s, one thread)': Number(oneThread['105b.json'].toFixed(3)),
     [`optimize 105B 21 samples (s, ${workers} workers)`]: Number(onPool['105b.json'].toFixed(3)),
-    'optimize goal met': worst <= GOAL,
+    [`optimize 21 samples (s, ${workers} dedicated cores, replay)`]: Number(replayed['101a.json'].toFixed(3)),
+    [`optimize 105B 21 samples (s, ${workers} dedicated cores, replay)`]: Number(
+      replayed['105b.json'].toFixed(3),
+    ),
+    'optimize goal met (wall, this load)': worst <= GOAL,
+    'optimize goal met (dedicated cores)': worstReplayed <= GOAL,
     load: Number(load.toFixed(2)),
   }),
 );

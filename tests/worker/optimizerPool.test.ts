@@ -22,6 +22,7 @@ import {
   type ToOptimizer,
 } from '../../src/analysis/optimizePool';
 import { nodeOptimizerPool } from '../../src/worker/optimizerNode';
+import { virtualPoolRun } from '../../src/worker/optimizerVirtual';
 
 const dive = (file: string) => parseMotionJson(readFileSync(`public/motions/diving/${file}`, 'utf8'));
 
@@ -167,5 +168,17 @@ describe('the optimizer pool', () => {
     } finally {
       pool.close();
     }
+  });
+
+  it('replayed on dedicated virtual cores: the same result, and two cores take less time than one', async () => {
+    const doc = dive('105b.json');
+    const options = { samples: 6, range: 0.05 };
+    const single = optimizeEvent(5, doc.events, 4, 't', options);
+    const one = await virtualPoolRun(1, 5, doc.events, 4, 't', options);
+    const two = await virtualPoolRun(2, 5, doc.events, 4, 't', options);
+    expect(withoutPoolFields(one.result)).toEqual(single);
+    expect(withoutPoolFields(two.result)).toEqual(single);
+    // each worker simulates its own saved state, so two cores do not halve it, but cut it well
+    expect(two.seconds).toBeLessThan(one.seconds * 0.9);
   });
 });
