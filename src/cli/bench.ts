@@ -135,9 +135,9 @@ console.log(
   `\n21-sample timing optimization of a 5 m dive's last event (median wall s; goal ${GOAL} s; 1-min load ${load.toFixed(1)} on ${workers} cores):`,
 );
 console.log(
-  `| dive | one thread | pool of ${workers} worker threads (warm) | simulations on the pool | goal |`,
+  `| dive | one thread | pool of ${workers} worker threads (warm) | goal | the pool on ${workers} dedicated cores (CPU-time replay) | goal |`,
 );
-console.log(`|---|---|---|---|---|`);
+console.log(`|---|---|---|---|---|---|`);
 for (const c of optimizeCases)
   console.log(
     `| ${c.file} | ${oneThread[c.file].toFixed(2)} | ${onPool[c.file].toFixed(2)} (${simulations[c.file]} simulations) | ${onPool[c.file] <= GOAL ? 'met' : 'not met'} | ${replayed[c.file].toFixed(2)} | ${replayed[c.file] <= GOAL ? 'met' : 'not met'} |`,
