@@ -1,11 +1,11 @@
 /**
  * The world stepper and its sphere-box test against cannon-es itself: the same scene stepped by
  * World.step(dt) and by WorldStepper must stay bit-identical (Object.is on every number), with
- * spheres and boxes, rotated and not, dropped onto an axis-aligned box (the pairs the stepper's
+ * spheres and boxes, rotated and not, two pairs of them joined (one allowed to collide), dropped onto an axis-aligned box (the pairs the stepper's
  * separation filter and its sphere-box face case handle) and onto a rotated one (never filtered).
  */
 import { describe, expect, it } from 'vitest';
-import { Body, Box, Sphere, Vec3, World } from 'cannon-es';
+import { Body, Box, DistanceConstraint, Sphere, Vec3, World } from 'cannon-es';
 import { WorldStepper } from '../../src/sim/worldStep';
 
 /** a small deterministic generator (mulberry32), so a failure can be replayed */
@@ -41,6 +41,11 @@ function scene(seed: number, groundTilt: number): World {
     body.angularVelocity.set(4 * rnd() - 2, 4 * rnd() - 2, 4 * rnd() - 2);
     world.addBody(body);
   }
+  // joined pairs: one may not collide (the broadphase must drop it), one may
+  const apart = new DistanceConstraint(world.bodies[1], world.bodies[2], 0.05, 1e3);
+  apart.collideConnected = false;
+  world.addConstraint(apart);
+  world.addConstraint(new DistanceConstraint(world.bodies[3], world.bodies[4], 0.05, 1e3));
   return world;
 }
 
