@@ -57,7 +57,8 @@ export class CoulombFriction extends Constraint implements StepHook {
         count++;
       }
     }
-    const active = count > 0 && this.normalForce > 0;
+    // without a coefficient the rows stay out of the solver: the body's contacts are only tracked
+    const active = count > 0 && this.normalForce > 0 && (this.muForward > 0 || this.muSide > 0);
     this.forward.enabled = this.side.enabled = active;
     if (!active) return;
     p.scale(1 / count, p);

@@ -31,6 +31,23 @@ export const FRAME_STEPS = 8;
 export const UNDERWATER_MARGIN = 0.3;
 /** feet on the platform: forward and sideways friction coefficients (wet non-slip surface) */
 export const FOOT_FRICTION = 0.8;
+/**
+ * any other part of the body on the platform (skin and swimsuit on the wet surface): without it a
+ * diver who falls slides over the platform as on ice
+ */
+export const BODY_FRICTION = 0.5;
+/**
+ * Links without friction rows: the legs. The shins' boxes reach down to the ankle, and in backward
+ * and reverse takeoffs their lower ends graze the platform's edge for a few hundredths of a second
+ * while the soles push (an artefact of the box shapes, not a real touch): friction there braked the
+ * takeoffs. With friction on the thighs, a diver falling face-first on the platform (stand backward
+ * leaning 12 deg in) yanked the ankles 5.2 mm apart, over the 5 mm the joints are held to (3.6 mm
+ * without). The pelvis, trunk, head and arms alone stop a fallen diver sliding. The legs still
+ * collide, and count as lying on the platform.
+ */
+const FRICTIONLESS = ['shinL', 'shinR', 'thighL', 'thighR'];
+/** s: a body lying on the platform this long has fallen and will not dive: the dive is over */
+export const FALLEN_MARGIN = 1;
 /** m: gap left between the toes (or heels) and the platform's front edge */
 const EDGE_GAP = 0.01;
 const SOLE_DEPTH = 0.92;
@@ -54,6 +71,7 @@ export interface SimulationSnapshot {
   readonly balance: BalanceSettings;
   readonly action: DivingActionId | null;
   readonly friction: readonly { normalForce: number; touching: boolean }[];
+  readonly lyingSince: number | null;
   readonly pool: ReturnType<Pool['snapshot']>;
   readonly frameCount: number;
 }
@@ -66,7 +84,10 @@ export class DiveSimulation {
   readonly pool: Pool;
   readonly facing: Facing;
   readonly recording: Recording;
+  /** the feet's friction first, then every other link's */
   private readonly friction: CoulombFriction[];
+  /** s: since when some part of the body other than the feet has touched the platform (null: not now) */
+  private lyingSince: number | null = null;
   private readonly bodies;
   current: DivingAction | null = null;
 
@@ -84,14 +105,15 @@ export class DiveSimulation {
     physics.addBody(ground);
     for (const b of this.bodies) physics.addBody(b);
     for (const j of this.character.joints) physics.world.addConstraint(j);
-    this.friction = ['footL', 'footR'].map((n) => {
-      const f = new CoulombFriction(
-        physics,
-        this.character.linkByName.get(n)!.body,
-        ground,
-        FOOT_FRICTION,
-        FOOT_FRICTION,
-      );
+    const feet = ['footL', 'footR'];
+    const supports = [
+      ...feet.map((name) => ({ name, mu: FOOT_FRICTION })),
+      ...this.character.links
+        .filter((l) => !feet.includes(l.name))
+        .map((l) => ({ name: l.name, mu: FRICTIONLESS.includes(l.name) ? 0 : BODY_FRICTION })),
+    ];
+    this.friction = supports.map(({ name, mu }) => {
+      const f = new CoulombFriction(physics, this.character.linkByName.get(name)!.body, ground, mu, mu);
       physics.world.addConstraint(f);
       return f;
     });
@@ -142,10 +164,11 @@ export class DiveSimulation {
     return this.physics.stepCount;
   }
 
-  /** The whole body under water for the margin: the dive is over. */
+  /** The whole body under water for the margin, or fallen on the platform for its margin: the dive is over. */
   get finished(): boolean {
     const at = this.pool.submergedAt;
-    return at !== null && this.time >= at + UNDERWATER_MARGIN - 1e-9;
+    if (at !== null && this.time >= at + UNDERWATER_MARGIN - 1e-9) return true;
+    return this.lyingSince !== null && this.time >= this.lyingSince + FALLEN_MARGIN - 1e-9;
   }
 
   /** Why the action cannot be applied now, or null. */
@@ -173,6 +196,9 @@ export class DiveSimulation {
 
   step(): void {
     this.physics.step();
+    let lying = false;
+    for (let i = 2; i < this.friction.length; i++) lying ||= this.friction[i].touching;
+    this.lyingSince = lying ? (this.lyingSince ?? this.time) : null;
     if (this.physics.stepCount % FRAME_STEPS === 0) this.recordFrame();
   }
 
@@ -199,6 +225,7 @@ export class DiveSimulation {
       balance: { ...this.balance.settings },
       action: this.current?.id ?? null,
       friction: this.friction.map((f) => ({ normalForce: f.normalForce, touching: f.touching })),
+      lyingSince: this.lyingSince,
       pool: this.pool.snapshot(),
       frameCount: this.recording.frameCount,
     };
@@ -212,6 +239,7 @@ export class DiveSimulation {
     this.balance.settings = { ...s.balance };
     this.current = s.action === null ? null : DIVING_ACTION_BY_ID.get(s.action)!;
     s.friction.forEach((f, i) => Object.assign(this.friction[i], f));
+    this.lyingSince = s.lyingSince;
     this.pool.restore(s.pool);
     this.recording.frameCount = s.frameCount;
     this.recording.duration = (s.frameCount - 1) * this.recording.frameInterval;
