@@ -1,7 +1,8 @@
 /** Share links: the m1. codec, its caps (length before decoding, size while inflating) and a clear MotionError for every bad link. */
 import { Inflate, deflateSync } from 'fflate';
 import { describe, expect, it } from 'vitest';
-import { readFileSync, readdirSync } from 'node:fs';
+import { readFileSync } from 'node:fs';
+import { shippedMotionFiles } from './shippedMotions';
 import { decodeBase64url, encodeBase64url } from '../../src/motion/base64url';
 import {
   MAX_MOTION_EVENTS,
@@ -129,7 +130,7 @@ describe('encodeMotionLink', () => {
     expect(decodeMotionLink(link)).toEqual(dive);
   });
 
-  it.each(readdirSync('public/motions/diving'))('shares the shipped %s in a short link', (file) => {
+  it.each(shippedMotionFiles())('shares the shipped %s in a short link', (file) => {
     const doc = parseMotionJson(readFileSync(`public/motions/diving/${file}`, 'utf8'));
     const link = encodeMotionLink(doc);
     expect(link.length).toBeLessThan(400);

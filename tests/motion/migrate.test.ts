@@ -4,6 +4,7 @@
  * 1 on disk) load through them.
  */
 import { readFileSync, readdirSync } from 'node:fs';
+import { shippedMotionFiles } from './shippedMotions';
 import { describe, expect, it } from 'vitest';
 import {
   KNOWN_MOTION_VERSIONS,
@@ -106,7 +107,7 @@ describe('migrateV1ToV2', () => {
 });
 
 describe('the shipped motion files', () => {
-  const files = readdirSync('public/motions/diving').filter((f) => f.endsWith('.json'));
+  const files = shippedMotionFiles();
 
   it.each(files)('%s is version 1 on disk and loads as the latest version', (file) => {
     const text = readFileSync(`public/motions/diving/${file}`, 'utf8');

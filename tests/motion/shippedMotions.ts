@@ -1,0 +1,7 @@
+/** The motion files shipped for demo links and the gallery: every JSON file there but the gallery's manifest. */
+import { readdirSync } from 'node:fs';
+import { MANIFEST_FILE, GALLERY_DIR } from '../../src/cli/galleryBuild';
+
+export const SHIPPED_MOTION_DIR = GALLERY_DIR;
+export const shippedMotionFiles = (): string[] =>
+  readdirSync(GALLERY_DIR).filter((f) => f.endsWith('.json') && `${GALLERY_DIR}/${f}` !== MANIFEST_FILE);
