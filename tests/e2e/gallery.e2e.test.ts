@@ -5,9 +5,9 @@
  * 105B opens it through the opener and plays it from the start, the result card says 105B, the
  * trajectory is the manifest's (Node's hash), and the motion it replaced is in Recent.
  */
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { describe, expect, inject, it } from 'vitest';
 import { readFileSync } from 'node:fs';
-import { launchChromium, type Browser } from './browser';
+import { browserForFile } from './browser';
 import { openApp, waitForRecording } from './appPage';
 import { recordMeasurement } from './measurements';
 import { readManifest } from '../../src/ui/gallery/galleryManifest';
@@ -16,14 +16,7 @@ import { parseMotionJson } from '../../src/motion/document';
 const url = inject('appUrl');
 const manifest = readManifest(JSON.parse(readFileSync('public/motions/diving/gallery.json', 'utf8')));
 const motion105B = parseMotionJson(readFileSync('public/motions/diving/105b.json', 'utf8'));
-let browser: Browser;
-
-beforeAll(async () => {
-  browser = await launchChromium();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+const browser = browserForFile();
 
 describe('the gallery in a browser', () => {
   it('lists the dives with numbers, DDs and pose strips; one click loads and plays 105B, the previous motion kept in Recent', async () => {

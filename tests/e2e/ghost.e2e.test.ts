@@ -8,23 +8,16 @@
  * same platform: the first races the second live as its ghost, and the second is compared with the
  * first. No console errors.
  */
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { launchChromium, type Browser } from './browser';
+import { browserForFile } from './browser';
 import { expectSceneDrawn, openApp, waitForRecording, waitForStatus, waitForView } from './appPage';
 import type { MotionEventData } from '../../src/worker/protocol';
 import { RESULTS_DIR } from './measurements';
 import { GHOST_OFFSET_X } from '../../src/view/ghost';
 
 const url = inject('appUrl');
-let browser: Browser;
-
-beforeAll(async () => {
-  browser = await launchChromium();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+const browser = browserForFile();
 
 const ghost = (page: Page) => page.evaluate(() => window.__ap!.ghost());
 const report = (page: Page) =>

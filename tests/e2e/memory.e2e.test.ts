@@ -5,22 +5,15 @@
  * stays under 150 MB, and what is retained after the last dive is hardly more than after the
  * first (recordings, frames, geometries or listeners kept per dive would add megabytes each).
  */
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { launchChromium, type Browser } from './browser';
+import { describe, expect, inject, it } from 'vitest';
+import { browserForFile } from './browser';
 import { openApp, waitForStatus, waitForView } from './appPage';
 import { recordMeasurement } from './measurements';
 import { HeapProbe, type HeapSample } from '../soak/heap';
 import { clickIn, pressDive, seededRandom, standReady } from '../soak/person';
 
 const url = inject('appUrl');
-let browser: Browser;
-
-beforeAll(async () => {
-  browser = await launchChromium();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+const browser = browserForFile();
 
 /** MB of JS heap, page plus worker, the goal allows */
 const HEAP_LIMIT_MB = 150;

@@ -7,22 +7,15 @@
  * pad press inserts its action at the cursor.
  */
 import { readFileSync } from 'node:fs';
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { launchChromium, type Browser } from './browser';
+import { browserForFile } from './browser';
 import { openApp, pressPad, sessionState, waitForRecording, waitForView } from './appPage';
 import { recordMeasurement, RESULTS_DIR } from './measurements';
 import type { MotionEventData } from '../../src/worker/protocol';
 
 const url = inject('appUrl');
-let browser: Browser;
-
-beforeAll(async () => {
-  browser = await launchChromium();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+const browser = browserForFile();
 
 /** public/motions/diving/105b.json */
 const DIVE_105B: MotionEventData[] = [

@@ -4,8 +4,8 @@
  * water with a result card, one pad works by keyboard alone and one by touch, and the worker's
  * simulated clock keeps up with the wall clock. Screenshots and measurements go to test-results/.
  */
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
-import { launchChromium, type Browser } from './browser';
+import { describe, expect, inject, it } from 'vitest';
+import { browserForFile } from './browser';
 import {
   expectSceneDrawn,
   openApp,
@@ -22,14 +22,7 @@ import { parseMotionJson } from '../../src/motion/document';
 import { simulateMotion } from '../../src/analysis/report';
 
 const url = inject('appUrl');
-let browser: Browser;
-
-beforeAll(async () => {
-  browser = await launchChromium();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+const browser = browserForFile();
 
 describe('the online mode in a browser', () => {
   it('opens without console errors, can be pressed soon, and draws the scene (1920x1080 and 1024x768)', async () => {

@@ -7,21 +7,14 @@
  * motion as it was. (101A's entry angle and its entry cost C disagree on which way is better, so
  * the dive whose late extension is a plain fault is the 105B.)
  */
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { launchChromium, type Browser } from './browser';
+import { browserForFile } from './browser';
 import { openApp, waitForRecording } from './appPage';
 import { recordMeasurement, RESULTS_DIR } from './measurements';
 
 const url = inject('appUrl');
-let browser: Browser;
-
-beforeAll(async () => {
-  browser = await launchChromium();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+const browser = browserForFile();
 
 const lastTime = (page: Page) =>
   page.evaluate(() => {

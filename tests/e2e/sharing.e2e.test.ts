@@ -5,9 +5,9 @@
  * there after a reload; the classroom options; motion files imported by the picker and by a drop,
  * and a bad one; the same motion simulated in Node has the same trajectory hash.
  */
-import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { launchChromium, type Browser } from './browser';
+import { browserForFile } from './browser';
 import { openApp, waitForRecording } from './appPage';
 import { recordMeasurement } from './measurements';
 import { encodeMotionLink } from '../../src/motion/link';
@@ -15,14 +15,7 @@ import { serializeMotion, type MotionDocument } from '../../src/motion/document'
 import { OfflineMotion } from '../../src/worker/offline';
 
 const url = inject('appUrl');
-let browser: Browser;
-
-beforeAll(async () => {
-  browser = await launchChromium();
-});
-afterAll(async () => {
-  await browser?.close();
-});
+const browser = browserForFile();
 
 const replay = (page: Page) =>
   page.evaluate(() => ({
