@@ -115,8 +115,10 @@ export function bracket(
 ): [number, number] {
   const e = events[index];
   if (parameter === 't') {
-    const lo = Math.max(events[index - 1].t, e.t - range);
-    const hi = Math.min(events[index + 1]?.t ?? MAX_MOTION_SECONDS, e.t + range);
+    // a step clear of the neighbours: the timeline keeps events at least one step apart, so a
+    // sample on a neighbour's time could not be applied as it was simulated
+    const lo = Math.max(events[index - 1].t + STEP, e.t - range);
+    const hi = Math.min((events[index + 1]?.t ?? MAX_MOTION_SECONDS + STEP) - STEP, e.t + range);
     return [stepOf(lo) * STEP, stepOf(hi) * STEP];
   }
   return [Math.max(0, e[parameter] - range), Math.min(1, e[parameter] + range)];

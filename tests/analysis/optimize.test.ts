@@ -2,10 +2,30 @@
 import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { parseMotionJson } from '../../src/motion/document';
-import { goldenSection, optimizeEvent, timingWindow, WINDOW_TOLERANCE } from '../../src/analysis/optimize';
+import {
+  bracket,
+  goldenSection,
+  optimizeEvent,
+  timingWindow,
+  WINDOW_TOLERANCE,
+} from '../../src/analysis/optimize';
 import { simulateMotion } from '../../src/analysis/report';
 
 describe('the optimizer', () => {
+  it("samples an event's time only where the timeline can put it: a step clear of its neighbours", () => {
+    const events = [
+      { t: 0, action: 'stand-forward', x: 0.5, y: 0.5 },
+      { t: 0.4, action: 'crouch-arms-up', x: 0.5, y: 0.5 },
+      { t: 0.45, action: 'takeoff-forward', x: 0.5, y: 0.5 },
+      { t: 0.5, action: 'pike', x: 0.5, y: 0.5 },
+    ] as const;
+    const [lo, hi] = bracket(events, 2, 't', 0.15);
+    expect(lo).toBeCloseTo(0.401, 12);
+    expect(hi).toBeCloseTo(0.499, 12);
+    expect(bracket(events, 3, 't', 0.15)[0]).toBeCloseTo(0.451, 12);
+    expect(bracket(events, 2, 'x', 0.8)).toEqual([0, 1]);
+  });
+
   it('golden-section search finds the minimum of a parabola to the tolerance', () => {
     let calls = 0;
     const best = goldenSection(
