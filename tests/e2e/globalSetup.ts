@@ -4,10 +4,10 @@
  * as `appUrl`.
  */
 import { readFileSync } from 'node:fs';
-import { createServer } from 'node:net';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { build, preview } from 'vite';
+import { freePort } from './freePort';
 import type { TestProject } from 'vitest/node';
 import { recordMeasurement } from './measurements';
 
@@ -18,20 +18,6 @@ declare module 'vitest' {
 }
 
 const OUT_DIR = 'test-results/app';
-
-function freePort(): Promise<number> {
-  return new Promise((resolve, reject) => {
-    const server = createServer();
-    server.unref();
-    server.on('error', reject);
-    server.listen(0, '127.0.0.1', () => {
-      const address = server.address();
-      server.close(() =>
-        typeof address === 'object' && address ? resolve(address.port) : reject(new Error('no port')),
-      );
-    });
-  });
-}
 
 /** kB gzipped of the scripts index.html loads (entry and module preloads), and of the worker. */
 function measureBundle(): { initialJsGzipKb: number; workerJsGzipKb: number } {

@@ -11,11 +11,11 @@
  *   npm run soak -- [--minutes 10] [--seed 1] [--out test-results/soak-memory.json]
  */
 import { mkdirSync, writeFileSync } from 'node:fs';
-import { createServer } from 'node:net';
 import { loadavg } from 'node:os';
 import { dirname } from 'node:path';
 import { parseArgs } from 'node:util';
 import { build, preview } from 'vite';
+import { freePort } from '../e2e/freePort';
 import { launchChromium } from '../e2e/browser';
 import { openApp, waitForView } from '../e2e/appPage';
 import type { LiveStats } from '../../src/worker/protocol';
@@ -40,20 +40,6 @@ const { values } = parseArgs({
 const minutes = Number(values.minutes);
 const seed = Number(values.seed);
 if (!(minutes > 0) || !Number.isInteger(seed)) throw new Error('--minutes must be > 0 and --seed an integer');
-
-function freePort(): Promise<number> {
-  return new Promise((resolve, reject) => {
-    const server = createServer();
-    server.unref();
-    server.on('error', reject);
-    server.listen(0, '127.0.0.1', () => {
-      const address = server.address();
-      server.close(() =>
-        typeof address === 'object' && address ? resolve(address.port) : reject(new Error('no port')),
-      );
-    });
-  });
-}
 
 interface SampleRow {
   /** s since the app was open */
