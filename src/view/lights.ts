@@ -20,7 +20,11 @@ export interface Lights {
   readonly sun: DirectionalLight;
   /** Centres the shadow box on the active platform's dive (m). */
   aim(platformHeight: number): void;
-  setPalette(palette: Palette): void;
+  /**
+   * `environmentShare`: the environment map's intensity the hemisphere takes on when the scene
+   * has none (a software renderer: ./softwareRenderer.ts)
+   */
+  setPalette(palette: Palette, environmentShare?: number): void;
   dispose(): void;
 }
 
@@ -55,10 +59,10 @@ export function createLights(): Lights {
       sun.position.set(-1 + dx * k, h / 2 + dy * k, -1.5 + dz * k);
       cam.updateProjectionMatrix();
     },
-    setPalette(p: Palette) {
+    setPalette(p: Palette, environmentShare = 0) {
       hemisphere.color.setHex(p.hemisphereSky);
       hemisphere.groundColor.setHex(p.hemisphereGround);
-      hemisphere.intensity = p.hemisphereIntensity;
+      hemisphere.intensity = p.hemisphereIntensity + environmentShare;
       sun.color.setHex(p.sun);
       sun.intensity = p.sunIntensity;
     },

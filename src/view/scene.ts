@@ -29,6 +29,7 @@ import { createLights } from './lights';
 import { OrbitControl } from './orbitControl';
 import { createSky, SKY_RADIUS } from './sky';
 import { venueOf } from './venues';
+import { isSoftwareRendererName, rendererName } from './softwareRenderer';
 import { sameSetting, type SportSetting } from '../sports';
 
 export type { CameraPreset } from './cameraFraming';
@@ -127,8 +128,10 @@ export function createSportScene(canvas: HTMLCanvasElement, options: SportSceneO
   const framing = venue.framing;
   lights.aim(framing.lightHeight(setting.environment));
 
-  // the environment map: the sky dome alone, prefiltered
-  const pmrem = new PMREMGenerator(renderer);
+  // the environment map: the sky dome alone, prefiltered; on a software renderer the hemisphere
+  // light takes its share of the light instead (./softwareRenderer.ts says why)
+  const prefiltered = !isSoftwareRendererName(rendererName(renderer.getContext()));
+  const pmrem = prefiltered ? new PMREMGenerator(renderer) : null;
   const environmentScene = new Scene();
   environmentScene.add(sky.makeCopy());
   let environment: WebGLRenderTarget | null = null;
@@ -139,7 +142,7 @@ export function createSportScene(canvas: HTMLCanvasElement, options: SportSceneO
 
   const applyPalette = (): void => {
     sky.setPalette(palette);
-    lights.setPalette(palette);
+    lights.setPalette(palette, prefiltered ? 0 : palette.environmentIntensity);
     scenery.setPalette(palette);
     splash.setPalette(palette);
     diver?.setPalette(palette);
@@ -147,8 +150,8 @@ export function createSportScene(canvas: HTMLCanvasElement, options: SportSceneO
     fog.color.setHex(palette.skyGround);
     scene.environmentIntensity = palette.environmentIntensity;
     environment?.dispose();
-    environment = pmrem.fromScene(environmentScene, 0.02);
-    scene.environment = environment.texture;
+    environment = pmrem?.fromScene(environmentScene, 0.02) ?? null;
+    scene.environment = environment?.texture ?? null;
   };
   applyPalette();
 
@@ -296,7 +299,7 @@ export function createSportScene(canvas: HTMLCanvasElement, options: SportSceneO
       splash.dispose();
       lights.dispose();
       environment?.dispose();
-      pmrem.dispose();
+      pmrem?.dispose();
       scene.environment = null;
       renderer.dispose();
     },
