@@ -80,7 +80,7 @@ export interface DiveAnalysis extends EntryMeasures {
   heldKneeFlexion: number;
   /** s: lastSupportContact, 0 if the diver never touched the platform */
   takeoffTime: number;
-  /** s: firstWaterContact */
+  /** s: touchdown */
   entryTime: number | null;
   /** s: takeoff to first water contact */
   flightTime: number | null;
@@ -277,7 +277,7 @@ export function analyzeDive(recording: Recording, platformHeight: number): DiveA
   const ix = Object.fromEntries(
     BODY_NAMES.map((name) => [name, bodyIndex(recording, LINK_OF[name])]),
   ) as Bodies;
-  const { lastSupportContact, firstWaterContact: t1, upperBodyUnderWater: t2 } = recording.moments;
+  const { lastSupportContact, touchdown: t1, upperBodyUnderWater: t2 } = recording.moments;
   const end = lastFrameTime(recording);
   const takeoff = Math.min(lastSupportContact ?? 0, end);
   const samples = samplesBetween(recording, takeoff, Math.max(takeoff, t1 ?? end));

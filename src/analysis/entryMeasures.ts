@@ -67,7 +67,7 @@ export function measureEntry(
   expected: 'head-first' | 'feet-first',
   facing: Vec3,
   rotation: 'forward' | 'backward',
-  firstWaterContact: number | null,
+  touchdown: number | null,
   upperBodyUnderWater: number | null,
   landmarks: Landmarks,
 ): EntryMeasures {
@@ -78,7 +78,7 @@ export function measureEntry(
     entryMeanRotation: null,
     entrySense: null,
   };
-  if (firstWaterContact === null) return none;
+  if (touchdown === null) return none;
   // the body's long axis: from between the supports (the feet) to the head
   const head = bodyIndex(recording, landmarks.head);
   const feet = [
@@ -98,12 +98,12 @@ export function measureEntry(
       sideways: Math.asin(Math.min(1, Math.abs(dot(axis, lateral)) / norm(axis))),
     };
   };
-  const atContact = offset(statesAt(recording, firstWaterContact));
+  const atContact = offset(statesAt(recording, touchdown));
   const contact = {
     entryContactRotation: atContact.inPlane * DEG,
     entryContactSense: senseOf(atContact.inPlane, atContact.sideways),
   };
-  const t1 = firstWaterContact;
+  const t1 = touchdown;
   const t2 = upperBodyUnderWater;
   if (t2 === null || !(t2 > t1)) return { ...none, ...contact };
 

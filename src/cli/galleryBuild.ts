@@ -152,7 +152,7 @@ function poseStrip(run: SportRun): GalleryPose[] {
   const rec: Recording = run.simulation.recording;
   const points = figurePointFunctions(run.simulation.character);
   const from = rec.moments.lastSupportContact ?? 0;
-  const to = rec.moments.firstWaterContact ?? rec.duration;
+  const to = rec.moments.touchdown ?? rec.duration;
   return Array.from({ length: POSES_PER_STRIP }, (_, i) => {
     const t = Math.round((from + ((to - from) * i) / (POSES_PER_STRIP - 1)) * 1000) / 1000;
     const states = statesAt(rec, t);

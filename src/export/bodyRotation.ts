@@ -48,7 +48,7 @@ export function rotationSeries(recording: Recording, skeleton: Skeleton): Rotati
   // the facing direction on the ground; a root lying flat at the start faces nowhere: then +z
   const level: Vec3 = [forward[0], 0, forward[2]];
   const facing = Math.hypot(level[0], level[2]) > 1e-9 ? normalize(level) : ([0, 0, 1] as Vec3);
-  const { lastSupportContact: off, firstWaterContact: landed } = recording.moments;
+  const { lastSupportContact: off, touchdown: landed } = recording.moments;
   const airborne = (t: number) => off !== null && t > off && (landed === null || t < landed);
   let previous = 0;
   let unwrapped = 0;

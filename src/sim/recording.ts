@@ -26,14 +26,18 @@ export interface RecordedBody {
   readonly halfExtents: readonly [number, number, number];
 }
 
-/** Times (s) of things the environment detected at 1 ms resolution; null if it never happened. */
+/**
+ * Times (s) of things the arena detected at 1 ms resolution; null if it never happened. Every sport
+ * has a takeoff (the last contact with what it leaves from) and a touchdown (the first contact
+ * with where its flight ends: the water, the landing hill); the sport names its own besides
+ * (diving: upperBodyUnderWater).
+ */
 export interface RecordedMoments {
-  /** last step with any contact between the character and the platform/ground */
+  /** last step with any contact between the character and what it takes off from */
   lastSupportContact: number | null;
-  /** first step with any part of the body below the water surface */
-  firstWaterContact: number | null;
-  /** first step with the upper body (pelvis, chest, head) entirely under water */
-  upperBodyUnderWater: number | null;
+  /** first step with any part of the body touching where the flight ends (diving: below the water surface) */
+  touchdown: number | null;
+  [sportMoment: string]: number | null;
 }
 
 export interface Recording {

@@ -60,7 +60,7 @@ describe('interpolation between frames', () => {
     frameInterval: 0.1,
     states: new Float64Array([0, 1, 2].flatMap((k) => at(k * 0.1))),
     frameCount: 3,
-    moments: { lastSupportContact: null, firstWaterContact: null, upperBodyUnderWater: null },
+    moments: { lastSupportContact: null, touchdown: null, upperBodyUnderWater: null },
     duration: 0.2,
   };
 

@@ -45,11 +45,11 @@ describe('101A, forward dive straight', () => {
   });
 
   it('times the flight and finds the peak height of the centre of mass', () => {
-    expect(result.flightTime).toBeCloseTo(recording.moments.firstWaterContact!, 9);
+    expect(result.flightTime).toBeCloseTo(recording.moments.touchdown!, 9);
     expect(
       analyzeDive({ ...recording, moments: { ...recording.moments, lastSupportContact: 0.25 } }, 10)
         .flightTime,
-    ).toBeCloseTo(recording.moments.firstWaterContact! - 0.25, 9);
+    ).toBeCloseTo(recording.moments.touchdown! - 0.25, 9);
     // 11 m + v^2 / 2g with v = 3 m/s up
     expect(result.maxHeight).toBeCloseTo(11 + 9 / (2 * GRAVITY), 3);
   });
@@ -60,7 +60,7 @@ describe('entry angle and entry cost', () => {
   const t1 = (Math.PI - 0.2) / 2;
   const t2 = (Math.PI + 0.1) / 2;
   const result = analyzeDive(
-    syntheticDive({ somersault: (t) => 2 * t, moments: { firstWaterContact: t1, upperBodyUnderWater: t2 } }),
+    syntheticDive({ somersault: (t) => 2 * t, moments: { touchdown: t1, upperBodyUnderWater: t2 } }),
     10,
   );
 
@@ -79,7 +79,7 @@ describe('entry angle and entry cost', () => {
       syntheticDive({
         somersault: (t) => 2 * t,
         duration: 3.5,
-        moments: { firstWaterContact: (2 * Math.PI + 10 * DEG) / 2, upperBodyUnderWater: null },
+        moments: { touchdown: (2 * Math.PI + 10 * DEG) / 2, upperBodyUnderWater: null },
       }),
       10,
     );
@@ -222,7 +222,7 @@ describe('invalid motions', () => {
 
   it('never reaching the water, or never leaving the platform', () => {
     const recording = syntheticDive({ somersault: steadyRotation(1, ENTRY), duration: 1 });
-    const missing = { firstWaterContact: null, upperBodyUnderWater: null };
+    const missing = { touchdown: null, upperBodyUnderWater: null };
     expect(analyzeDive({ ...recording, moments: { lastSupportContact: 0, ...missing } }, 10)).toMatchObject({
       valid: false,
       problem: 'never reached the water',

@@ -32,7 +32,7 @@ export interface DiveSpec {
   duration?: number;
   frameInterval?: number;
   /** replaces the moments found by scanning the motion */
-  moments?: Partial<RecordedMoments>;
+  moments?: Readonly<Record<string, number | null>>;
 }
 
 /** axis (unit) and angle (rad) -> quaternion */
@@ -139,14 +139,14 @@ const H = 1e-5;
 
 /** Moments found on a 1 ms scan: the first time a body centre is below the water, the upper body below -0.1 m. */
 function scanMoments(spec: DiveSpec, duration: number): RecordedMoments {
-  let firstWaterContact: number | null = null;
+  let touchdown: number | null = null;
   let upperBodyUnderWater: number | null = null;
   for (let ms = 0; ms <= duration * 1000 && upperBodyUnderWater === null; ms++) {
     const pose = worldPose(spec, ms / 1000);
-    if (firstWaterContact === null && pose.some((p) => p.position[1] < 0)) firstWaterContact = ms / 1000;
+    if (touchdown === null && pose.some((p) => p.position[1] < 0)) touchdown = ms / 1000;
     if (pose.slice(0, 3).every((p) => p.position[1] < -0.1)) upperBodyUnderWater = ms / 1000;
   }
-  return { lastSupportContact: 0, firstWaterContact, upperBodyUnderWater };
+  return { lastSupportContact: 0, touchdown, upperBodyUnderWater };
 }
 
 export function syntheticDive(spec: DiveSpec): Recording {

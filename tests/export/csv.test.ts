@@ -55,7 +55,7 @@ describe('CSV export', () => {
 
   it('keeps the angular momentum constant in flight, and it is far from zero there', () => {
     const t = csv.column('time (s)');
-    const { lastSupportContact: off, firstWaterContact: water } = rec.moments;
+    const { lastSupportContact: off, touchdown: water } = rec.moments;
     expect(off).not.toBeNull();
     expect(water).not.toBeNull();
     // frames strictly between the last push and the first touch of the water
@@ -100,7 +100,7 @@ describe('CSV export', () => {
       `somersault-axis inertia: standing ${about[0].toFixed(2)}, piked at 1.9 s ${about[pike].toFixed(2)} kg m^2`,
     );
     const somersault = csv.column('somersault (deg)');
-    const water = Math.round(rec.moments.firstWaterContact! / rec.frameInterval);
+    const water = Math.round(rec.moments.touchdown! / rec.frameInterval);
     // at the first touch of the water, the somersault the dive analysis counts (its own measure of
     // the same line), within what 4 ms of rounding to a frame turns; the analysis starts counting at
     // the takeoff from the line's angle there within a half turn, the CSV from the first frame on,

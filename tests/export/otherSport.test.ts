@@ -98,7 +98,7 @@ function riderRecording(): ExportRecording {
     frameInterval: INTERVAL,
     states,
     frameCount: FRAMES,
-    moments: { lastSupportContact: null, firstWaterContact: null, upperBodyUnderWater: null },
+    moments: { lastSupportContact: null, touchdown: null, upperBodyUnderWater: null },
     duration: (FRAMES - 1) * INTERVAL,
     geometry: characterGeometry(character),
     skeleton: characterSkeleton(character),

@@ -29,7 +29,7 @@ describe('standing balance', () => {
       const { lean, lateral } = sim.balance.measure();
       expect(Math.abs(lean - target)).toBeLessThan(0.2 * (Math.PI / 180) + 0.02 * Math.abs(target));
       expect(Math.abs(lateral)).toBeLessThan(0.01);
-      expect(sim.pool.moments.firstWaterContact).toBeNull();
+      expect(sim.pool.moments.touchdown).toBeNull();
       expect(worstSeparation).toBeLessThan(0.001);
     });
   }

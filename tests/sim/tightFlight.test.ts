@@ -64,7 +64,7 @@ function measureFlight(file: string): FlightMeasure | null {
     seps.push(maxJointSeparation(sim.character));
   };
   runEvents(sim, input.events, 0, [], endStepFor(input.events), 'finished');
-  const { lastSupportContact: from, firstWaterContact: to } = sim.pool.moments;
+  const { lastSupportContact: from, touchdown: to } = sim.pool.moments;
   if (from === null || to === null) return null;
   const i0 = times.findIndex((t) => t > from + 1e-9);
   const i1 = times.findIndex((t) => t >= to - 1e-9);

@@ -26,14 +26,14 @@ describe('the diving environment', () => {
     const doc = parseMotionJson(readFileSync('public/motions/diving/105b-10m.json', 'utf8'));
     const run = simulateDive(diveInput(doc));
     const sim = run.simulation;
-    const { firstWaterContact, upperBodyUnderWater } = sim.pool.moments;
-    expect(firstWaterContact).not.toBeNull();
-    expect(upperBodyUnderWater!).toBeGreaterThan(firstWaterContact!);
+    const { touchdown, upperBodyUnderWater } = sim.pool.moments;
+    expect(touchdown).not.toBeNull();
+    expect(upperBodyUnderWater!).toBeGreaterThan(touchdown!);
     expect(sim.pool.submergedAt).not.toBeNull();
     expect(sim.time).toBeCloseTo(sim.pool.submergedAt! + UNDERWATER_MARGIN, 6);
     // speed of the COM at first contact (from the recording) against at the end
     const rec = sim.recording;
-    const frame = Math.round(firstWaterContact! / rec.frameInterval);
+    const frame = Math.round(touchdown! / rec.frameInterval);
     const speedAt = (k: number) => {
       const v = new Vec3();
       let m = 0;

@@ -31,7 +31,7 @@ describe('EntryWatch', () => {
       if (session.simulation.stepCount % 40 === 0) feed();
     }
     feed();
-    const contact = session.simulation.recording.moments.firstWaterContact!;
+    const contact = session.simulation.recording.moments.touchdown!;
     expect(watch.entry).not.toBeNull();
     expect(watch.entry!.time).toBeGreaterThanOrEqual(contact - 1e-9);
     expect(watch.entry!.time).toBeLessThan(contact + 0.008 + 1e-9);

@@ -79,13 +79,13 @@ export const DIVING_ENGINE: SportEngine<DivingEnvironment, MotionReport> = {
   live: {
     phase: (simulation) => {
       const s = asDive(simulation);
-      if (s.pool.moments.firstWaterContact !== null) return 'water';
+      if (s.pool.moments.touchdown !== null) return 'water';
       // before the first step no contact has been computed yet: the diver stands ready
       return s.stepCount === 0 || s.physics.world.contacts.length > 0 ? 'platform' : 'flight';
     },
     airborne: (simulation) => {
       const s = asDive(simulation);
-      return s.physics.world.contacts.length === 0 && s.pool.moments.firstWaterContact === null;
+      return s.physics.world.contacts.length === 0 && s.pool.moments.touchdown === null;
     },
     facing: (simulation) => (asDive(simulation).facing === 'forward' ? 1 : -1),
   },

@@ -96,7 +96,7 @@ interface WaterBody {
 export class Pool implements StepHook {
   readonly moments: RecordedMoments = {
     lastSupportContact: null,
-    firstWaterContact: null,
+    touchdown: null,
     upperBodyUnderWater: null,
   };
   /** s: first time every body was entirely under water */
@@ -151,8 +151,8 @@ export class Pool implements StepHook {
       if (y + ext >= 0) allUnder = false;
     }
     const m = this.moments;
-    if (anyWet && m.firstWaterContact === null) m.firstWaterContact = time;
-    if (m.upperBodyUnderWater === null && m.firstWaterContact !== null) {
+    if (anyWet && m.touchdown === null) m.touchdown = time;
+    if (m.upperBodyUnderWater === null && m.touchdown !== null) {
       let under = true;
       for (let i = 0; i < this.upper.length && under; i++) {
         const l = this.upper[i];
