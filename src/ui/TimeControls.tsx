@@ -191,41 +191,60 @@ export function TimeControls({ minimal = false }: { minimal?: boolean }) {
           )}
         </div>
       )}
-      <div className="group" role="group" aria-label="speed">
-        {SPEEDS.map((v) => (
-          <button
-            key={v}
-            type="button"
-            className="toggle"
-            aria-pressed={s.speed === v}
-            onClick={() => driver.setSpeed(v)}
-          >
-            {v}x
-          </button>
-        ))}
-      </div>
+      <ToggleGroup
+        label="speed"
+        toggles={SPEEDS.map((v) => ({
+          key: `${v}`,
+          label: `${v}x`,
+          pressed: s.speed === v,
+          onClick: () => driver.setSpeed(v),
+        }))}
+      />
       {!minimal && (
-        <div className="group" role="group" aria-label={sport.words.environment}>
-          {(sport.environment.choices as readonly EnvironmentChoice<SportSetting['environment']>[]).map(
-            (choice) => (
-              <button
-                key={choice.label}
-                type="button"
-                className="toggle"
-                aria-pressed={sameSetting(s.setting, {
-                  sport: s.setting.sport,
-                  environment: choice.environment,
-                })}
-                disabled={s.loading}
-                title={mode === 'live' ? undefined : `a new live ${sport.words.motion} on ${choice.label}`}
-                onClick={() => void driver.setEnvironment(choice.environment)}
-              >
-                {choice.label}
-              </button>
-            ),
-          )}
-        </div>
+        <ToggleGroup
+          label={sport.words.environment}
+          toggles={(
+            sport.environment.choices as readonly EnvironmentChoice<SportSetting['environment']>[]
+          ).map((choice) => ({
+            key: choice.label,
+            label: choice.label,
+            pressed: sameSetting(s.setting, { sport: s.setting.sport, environment: choice.environment }),
+            disabled: s.loading,
+            title: mode === 'live' ? undefined : `a new live ${sport.words.motion} on ${choice.label}`,
+            onClick: () => void driver.setEnvironment(choice.environment),
+          }))}
+        />
       )}
+    </div>
+  );
+}
+
+interface Toggle {
+  readonly key: string;
+  readonly label: string;
+  readonly pressed: boolean;
+  readonly disabled?: boolean;
+  readonly title?: string;
+  readonly onClick: () => void;
+}
+
+/** A row of toggle buttons of which one is pressed (the speeds, the environment choices). */
+function ToggleGroup({ label, toggles }: { label: string; toggles: readonly Toggle[] }) {
+  return (
+    <div className="group" role="group" aria-label={label}>
+      {toggles.map((t) => (
+        <button
+          key={t.key}
+          type="button"
+          className="toggle"
+          aria-pressed={t.pressed}
+          disabled={t.disabled}
+          title={t.title}
+          onClick={t.onClick}
+        >
+          {t.label}
+        </button>
+      ))}
     </div>
   );
 }
