@@ -1,9 +1,11 @@
-/** Motions the browser tests open: the gallery's 101B (forward dive pike, 5 m), read from its file. */
+/** Motions the browser tests open, read from the gallery's files (public/motions/diving/). */
 import { readFileSync } from 'node:fs';
-import { parseMotionJson } from '../../src/motion/document';
+import { parseMotionJson, type MotionDocument } from '../../src/motion/document';
 import type { MotionEventData } from '../../src/worker/protocol';
 
-/** public/motions/diving/101b.json's events: the pike 0.154 s after the takeoff, at 1.348 s */
-export const DIVE_101B: MotionEventData[] = parseMotionJson(
-  readFileSync('public/motions/diving/101b.json', 'utf8'),
-).events.map((e) => ({ ...e }));
+/** A gallery motion by its file name ("101b.json"). */
+export const galleryDive = (file: string): MotionDocument =>
+  parseMotionJson(readFileSync(`public/motions/diving/${file}`, 'utf8'));
+
+/** 101B's events (forward dive pike, 5 m) */
+export const DIVE_101B: MotionEventData[] = galleryDive('101b.json').events.map((e) => ({ ...e }));

@@ -6,7 +6,6 @@
  * message and no unrelated stored motion; `?` opens the keyboard help and every page-wide shortcut
  * does what it says; idle, the 3D view draws next to nothing.
  */
-import { readFileSync } from 'node:fs';
 import { afterAll, describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { browserForFile } from './browser';
@@ -21,14 +20,15 @@ import {
 } from './appPage';
 import { recordMeasurement } from './measurements';
 import { encodeMotionLink } from '../../src/motion/link';
-import { parseMotionJson, type MotionDocument } from '../../src/motion/document';
+import type { MotionDocument } from '../../src/motion/document';
+import { galleryDive } from './dives';
 import { SHORTCUT_GROUPS } from '../../src/ui/shortcuts';
 
 const url = inject('appUrl');
 const browser = browserForFile();
 
 /** public/motions/diving/101a.json */
-const DIVE_101A: MotionDocument = parseMotionJson(readFileSync('public/motions/diving/101a.json', 'utf8'));
+const DIVE_101A: MotionDocument = galleryDive('101a.json');
 /** s: its extension, and that extension retimed 50 ms later and then 10 ms more */
 const EXTEND = DIVE_101A.events[3].t;
 const RETIMED = Math.round((EXTEND + 0.05) * 1000) / 1000;

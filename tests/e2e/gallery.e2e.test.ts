@@ -11,11 +11,11 @@ import { browserForFile } from './browser';
 import { openApp, waitForRecording } from './appPage';
 import { recordMeasurement } from './measurements';
 import { readManifest } from '../../src/ui/gallery/galleryManifest';
-import { parseMotionJson } from '../../src/motion/document';
+import { galleryDive } from './dives';
 
 const url = inject('appUrl');
 const manifest = readManifest(JSON.parse(readFileSync('public/motions/diving/gallery.json', 'utf8')));
-const motion101B = parseMotionJson(readFileSync('public/motions/diving/101b.json', 'utf8'));
+const motion101B = galleryDive('101b.json');
 const browser = browserForFile();
 
 describe('the gallery in a browser', () => {
