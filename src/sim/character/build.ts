@@ -115,6 +115,8 @@ function makeLink(spec: LinkSpec, right: boolean): Link {
     const half = shape.kind === 'box' ? shape.halfExtents : [shape.radius, shape.radius, shape.radius];
     const made =
       shape.kind === 'box' ? new Box(new Vec3(half[0], half[1], half[2])) : new Sphere(shape.radius);
+    // a shape-level mask of 0 makes cannon's narrowphase skip the shape in every pair
+    if (shape.contact === false) made.collisionFilterMask = 0;
     if (toBody) {
       // the shape keeps its place and axes in the table frame, seen from the rotated principal frame
       toBody.vmult(offset, offset);

@@ -33,13 +33,21 @@ export interface MassPart {
   readonly products?: Vec3Tuple;
 }
 
-export type ShapeSpec =
+export type ShapeSpec = (
   | {
       readonly kind: 'box';
       /** table frame (m) */ readonly center: Vec3Tuple;
       readonly halfExtents: Vec3Tuple;
     }
-  | { readonly kind: 'sphere'; readonly center: Vec3Tuple; readonly radius: number };
+  | { readonly kind: 'sphere'; readonly center: Vec3Tuple; readonly radius: number }
+) & {
+  /**
+   * false: the shape is drawn and bounds the link but never collides, for a part whose contact
+   * other shapes stand in for (a long thin box on the ground is cannon's costly box-box case, so
+   * spheres under it carry it, as the diver's soles do); collides if absent
+   */
+  readonly contact?: boolean;
+};
 
 export interface LinkSpec {
   readonly name: string;

@@ -3,9 +3,14 @@
  * pendulum toward a target lean of the centre of mass over the ankles; the ankle target is set so
  * the PD row's error is the lean error itself. Lateral: a spring-damper on the centre of mass's
  * offset from midway between the feet, acting through the hips' roll.
+ *
+ * A character whose ankles are fixed (feet bound to long supports, such as skis) leans with its
+ * hips instead (see BalanceDofs.hipsPitch and hipLean below), measured perpendicular to its
+ * supports rather than to gravity.
  */
-import { Vec3 } from 'cannon-es';
-import type { Character, Dof } from '../character/build';
+import { Quaternion, Vec3 } from 'cannon-es';
+import { tableOrientation, type Character, type Dof, type Link } from '../character/build';
+import type { Vec3Tuple } from '../rotation';
 import { centerOfMass } from '../character/measure';
 import { atan2 } from '../detmath';
 import { GRAVITY } from '../world';
@@ -52,17 +57,67 @@ export const LATERAL_DAMPING = 0.6;
 export const SUPPORT_SHARE = 0.8;
 
 /**
- * Names of the dofs balance drives, for one character. A character may have no ankle dofs (the
- * skier's ankles are fixed in the boot, thesis A.3): then the lean is measured over the middle of
- * its supports (the centres of `feet`, which name whatever carries it: feet, skis) and only the
- * lateral hip strategy can act; asking it for a sagittal lean is an error, not a silent no-op,
- * because such a character needs a sagittal strategy of its own (hips and knees) designed for it.
+ * Names of the dofs balance drives, for one character. A character may have no ankle dofs (its
+ * ankles fixed, feet bound to long supports): then the lean is measured over `supportPoint` (or the
+ * centres of `feet`, which name whatever carries it: feet, skis) and made by the hips (`hipsPitch`,
+ * see hipLean); asking a character with neither for a sagittal lean is an error, not a silent no-op.
  */
 export interface BalanceDofs {
   anklesPitch: readonly [string, string] | null;
   hipsRoll: readonly [string, string];
-  /** the links the character stands on */
+  /** the links the character stands on, left first */
   feet: readonly [string, string];
+  /**
+   * Without ankles: the hips' flexion dofs (left, right) that lean the upper body to put the centre
+   * of mass at the target lean over `supportPoint` (hipLean). Absent: no sagittal strategy.
+   */
+  hipsPitch?: readonly [string, string];
+  /**
+   * m: the point of the left support, in its link's table frame, the lean is measured over (the
+   * right's is its mirror, x -> -x); absent: the ankles' pivots, or the supports' centres of mass
+   */
+  supportPoint?: Vec3Tuple;
+  /**
+   * What the lean is measured from: 'gravity' (world vertical, the diver on a platform) or
+   * 'supports' (the supports' own up axis, and speeds relative to theirs: a body sliding on an
+   * incline, whose frame accelerates down it, stands in equilibrium perpendicular to its supports,
+   * "perpendicular to the slope", not plumb). 'gravity' if absent.
+   */
+  upright?: 'gravity' | 'supports';
+}
+
+/**
+ * s: the time the hip strategy takes to bring the COM onto its target (a first-order approach:
+ * the hips' target moves at the rate that would cancel the error in this time), about the time of
+ * a person's postural corrections. The first design set the target to the hips' angle plus the
+ * whole correction each step, as the ankles do: a stiff spring on the COM, whose torque pitched
+ * the skis on their tails and tips, which tilted the frame the lean is measured in, and the loop
+ * rang between its limits at 8 Hz with the skis hopping off the snow. As an integral action,
+ * measured on the skier (tests/sports/aerials/balance.test.ts' arenas): 0.25 s settles on flat
+ * snow but rings at 1.4 Hz, 2-3 cm either way, held at the boots on a 22 deg slope; 0.5 s rings
+ * there more slowly, halving each swing; 1 s settles on both without overshoot of note.
+ */
+export const HIP_LEAN_TIME = 1;
+/** rad/s: the fastest the hip strategy moves the hips' target */
+export const HIP_LEAN_RATE = 2;
+/**
+ * rad: the hip strategy moves the hips at most this far from the pose's target. A lean the hips
+ * cannot reach within it (the COM of a deep crouch with the shins square to fixed ankles sits
+ * behind the feet at any trunk angle) is approached as near as it goes, keeping the pose, instead
+ * of folding the trunk down in pursuit of it.
+ */
+export const HIP_REACH = 0.35;
+/** m: below this lever of the upper body about the hips along the supports, the hips stop leaning it */
+const MIN_HIP_LEVER = 0.01;
+
+/** The lean of the COM over the supports (rad, forward positive) and its rate (rad/s), its offsets along and up from them and sideways (m), and its sideways speed (m/s). */
+export interface BalanceState {
+  lean: number;
+  leanRate: number;
+  along: number;
+  up: number;
+  lateral: number;
+  lateralSpeed: number;
 }
 
 export class BalanceController {
@@ -81,6 +136,17 @@ export class BalanceController {
   /** m: the sole's contact points furthest ahead of and behind the ankles (both feet's least) */
   private readonly toe: number;
   private readonly heel: number;
+  private readonly hipPitch: Dof[];
+  /** the bodies a turn of both hips moves while the legs stay put (pelvis and all above it) */
+  private readonly upperBody: Link[];
+  /** the lean's point on each support, in the support body's own frame; null: ankles or centres */
+  private readonly supportOffsets: Vec3[] | null;
+  private readonly upright: 'gravity' | 'supports';
+  private readonly up = new Vec3();
+  private readonly supportVel = new Vec3();
+  private readonly q = new Quaternion();
+  private readonly axis = new Vec3();
+  private readonly pivot = new Vec3();
 
   constructor(
     private readonly character: Character,
@@ -109,10 +175,25 @@ export class BalanceController {
     });
     this.toe = Math.max(0, toe);
     this.heel = Math.max(0, heel);
+    this.hipPitch = names.hipsPitch?.map(dof) ?? [];
+    this.upright = names.upright ?? 'gravity';
+    const point = names.supportPoint;
+    this.supportOffsets = point
+      ? this.feet.map((foot, i) => {
+          const p = i === 0 ? point : ([-point[0], point[1], point[2]] as const);
+          const v = new Vec3(p[0] - foot.com[0], p[1] - foot.com[1], p[2] - foot.com[2]);
+          return foot.frame ? foot.frame.conjugate().vmult(v, v) : v;
+        })
+      : null;
+    // the legs: every body hanging from the hips' children
+    const legs = new Set(this.hipPitch.map((d) => d.joint.child));
+    for (const j of character.joints) if (legs.has(j.parent)) legs.add(j.child);
+    this.upperBody = this.hipPitch.length > 0 ? character.links.filter((l) => !legs.has(l.body)) : [];
   }
 
   /** Lean of the COM over the ankles, forward positive (rad), and the lateral offset (m) and speed. */
-  measure(): { lean: number; leanRate: number; along: number; lateral: number; lateralSpeed: number } {
+  measure(): BalanceState {
+    if (this.upright === 'supports') return this.measureOnSupports();
     centerOfMass(this.character, this.com, this.comVel);
     const f = this.forward.set(0, 0, 0);
     const m = this.mid.set(0, 0, 0);
@@ -139,19 +220,128 @@ export class BalanceController {
       lean,
       leanRate,
       along,
+      up,
       lateral: this.tmp.dot(this.left),
       lateralSpeed: this.comVel.dot(this.left),
     };
   }
 
+  /**
+   * The same measures perpendicular to the supports: up is their mean up axis, forward their mean
+   * forward axis on the plane it is normal to, the pivot their support points (or centres), and the
+   * COM's speeds are relative to the supports' (a skier sliding at 20 m/s is not leaning for it).
+   */
+  private measureOnSupports(): BalanceState {
+    centerOfMass(this.character, this.com, this.comVel);
+    const f = this.forward.set(0, 0, 0);
+    const n = this.up.set(0, 0, 0);
+    const m = this.mid.set(0, 0, 0);
+    const vs = this.supportVel.set(0, 0, 0);
+    this.feet.forEach((foot, i) => {
+      const q = tableOrientation(foot, this.q);
+      q.vmult(Z, this.tmp);
+      f.vadd(this.tmp, f);
+      q.vmult(Y, this.tmp);
+      n.vadd(this.tmp, n);
+      const body = foot.body;
+      if (this.supportOffsets) body.pointToWorldFrame(this.supportOffsets[i], this.pivot);
+      else this.pivot.copy(body.position);
+      m.vadd(this.pivot, m);
+      // the point's velocity: v + w x r
+      this.pivot.vsub(body.position, this.tmp);
+      body.angularVelocity.cross(this.tmp, this.tmp);
+      vs.vadd(body.velocity, vs);
+      vs.vadd(this.tmp, vs);
+    });
+    m.scale(0.5, m);
+    vs.scale(0.5, vs);
+    n.normalize();
+    f.addScaledVector(-f.dot(n), n, f);
+    f.normalize();
+    n.cross(f, this.left);
+    this.com.vsub(m, this.tmp);
+    this.comVel.vsub(vs, this.comVel);
+    const along = this.tmp.dot(f);
+    const up = this.tmp.dot(n);
+    const lean = atan2(along, up);
+    const rateAlong = this.comVel.dot(f);
+    const rateUp = this.comVel.dot(n);
+    const leanRate = (rateAlong * up - rateUp * along) / (along * along + up * up);
+    return {
+      lean,
+      leanRate,
+      along,
+      up,
+      lateral: this.tmp.dot(this.left),
+      lateralSpeed: this.comVel.dot(this.left),
+    };
+  }
+
+  /**
+   * The hip strategy, for a character without ankles (the skier, whose shins are fixed square to
+   * skis 1.5 m long). With the ankles fixed there is no inverted pendulum to balance fore and aft:
+   * the skis' length is the support, and the COM is statically stable anywhere over it. What the
+   * lean needs is to place the COM where the action wants it (by default over the middle of the
+   * boots, perpendicular to the skis: a coach's "stay perpendicular to the slope, weight over the
+   * middle of the foot"), against the knees bending (which carries the hips back) and the arms
+   * moving. The hips do it: both turn the pelvis and all above it (about 60 % of the mass) about
+   * their common axis, which moves the COM along the skis by `lever` (m/rad, from the bodies'
+   * places each step) per radian. The hips' target is offset from the pose's, the offset moving at
+   * the rate that would cancel the lean error in HIP_LEAN_TIME (an integral action, so it settles
+   * on the target whatever gravity's torque about the hips), within HIP_REACH of the pose. The knees
+   * and the waist keep the pose's angles: a crouch's knee bend is the user's.
+   */
+  private hipLean(state: BalanceState, targetLean: number, previous: readonly number[]): void {
+    const offsets = this.pose.offsets;
+    const [hipL, hipR] = this.hipPitch;
+    const lever = this.hipLever(hipL, hipR);
+    if (Math.abs(lever) < MIN_HIP_LEVER) {
+      this.hipPitch.forEach((hip, k) => (offsets[this.dofIndex.get(hip)!] = previous[k]));
+      return;
+    }
+    const distance = Math.sqrt(state.along * state.along + state.up * state.up);
+    const error = (state.lean - targetLean) * distance;
+    // rad/s of the hips' joint coordinate that would move the COM back along by `error` in the time
+    const rate = Math.min(HIP_LEAN_RATE, Math.max(-HIP_LEAN_RATE, -error / (lever * HIP_LEAN_TIME)));
+    this.hipPitch.forEach((hip, k) => {
+      const step = hip.sign * rate * this.pose.h;
+      offsets[this.dofIndex.get(hip)!] = Math.min(HIP_REACH, Math.max(-HIP_REACH, previous[k] + step));
+    });
+  }
+
+  /**
+   * m/rad: how far along the supports the COM moves per radian of both hips' joint coordinate
+   * (the child turning about the parent's axis: the pelvis and all above it turn by minus that
+   * about the hips' axis while the legs stay put).
+   */
+  private hipLever(hipL: Dof, hipR: Dof): number {
+    const a = hipL.joint.parent.quaternion.vmult(UNIT_AXIS[hipL.axis], this.axis);
+    const p = this.pivot;
+    hipL.joint.parent.pointToWorldFrame(hipL.joint.pivotA, p);
+    hipR.joint.parent.pointToWorldFrame(hipR.joint.pivotA, this.tmp);
+    p.vadd(this.tmp, p);
+    p.scale(0.5, p);
+    let sum = 0;
+    for (const link of this.upperBody) {
+      link.body.position.vsub(p, this.tmp);
+      a.cross(this.tmp, this.tmp);
+      sum += link.mass * this.tmp.dot(this.forward);
+    }
+    return -sum / this.character.totalMass;
+  }
+
   beforeStep(time: number): void {
     const offsets = this.pose.offsets;
+    // the hip strategy's offsets are its state (kept in the pose controller's snapshot)
+    const previous = this.hipPitch.map((hip) => offsets[this.dofIndex.get(hip)!]);
     offsets.fill(0);
     const { lean: targetLean, lateral: strategy } = this.settings;
     if (targetLean === null && strategy === null) return;
     const state = this.measure();
-    if (targetLean !== null) {
-      if (this.ankles.length === 0) throw new Error('balance: a sagittal lean needs ankle dofs');
+    if (targetLean !== null && this.ankles.length === 0) {
+      if (this.hipPitch.length === 0) throw new Error('balance: a sagittal lean needs ankle or hip dofs');
+      this.hipLean(state, targetLean, previous);
+    } else if (targetLean !== null) {
       // gravity's torque about the ankles, shared by both, is fed forward so the lean settles on target
       const kp = this.ankles.reduce((sum, a) => sum + a.gains[this.pose.phase].kp, 0);
       const gravity = (this.character.totalMass * GRAVITY * state.along) / kp;
@@ -179,6 +369,7 @@ export class BalanceController {
 
 const Z = new Vec3(0, 0, 1);
 const Y = new Vec3(0, 1, 0);
+const UNIT_AXIS = { x: new Vec3(1, 0, 0), y: Y, z: Z } as const;
 
 function fail(name: string): never {
   throw new Error(`balance: no ${name} in the character`);

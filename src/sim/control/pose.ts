@@ -70,7 +70,8 @@ export class PoseController {
 
   constructor(
     private readonly character: Character,
-    private readonly h: number,
+    /** s: the step the rows are built for */
+    readonly h: number,
   ) {
     const n = character.dofs.length;
     this.from = new Float64Array(n);
