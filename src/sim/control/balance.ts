@@ -93,7 +93,7 @@ export interface BalanceDofs {
  * whole correction each step, as the ankles do: a stiff spring on the COM, whose torque pitched
  * the skis on their tails and tips, which tilted the frame the lean is measured in, and the loop
  * rang between its limits at 8 Hz with the skis hopping off the snow. As an integral action,
- * measured on the skier (tests/sports/aerials/balance.test.ts' arenas): 0.25 s settles on flat
+ * measured on the skier (in tests/sports/aerials/arena.ts): 0.25 s settles on flat
  * snow but rings at 1.4 Hz, 2-3 cm either way, held at the boots on a 22 deg slope; 0.5 s rings
  * there more slowly, halving each swing; 1 s settles on both without overshoot of note.
  */

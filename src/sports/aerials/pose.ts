@@ -74,11 +74,19 @@ export const ARMS_UP: ArmPose = { plane: -90, elevation: 80, elbow: 0 };
  * balance.ts HIP_REACH) to keep the centre of mass over the middle of the boots.
  */
 export const SKIER_POSES = {
-  /** standing tall on the skis, knees and hips a little flexed, arms down */
+  /**
+   * standing on the skis, knees a little bent, arms down. With the shins square to the skis (the
+   * ankles fixed at the table's angle, no boot forward lean) the COM is over the middle of the
+   * boots only with the trunk leaned forward: 35 deg of hip flexion, where the balance settles it
+   * on flat snow (34.8 deg; without it the pose's 20 deg left the COM 4.6 cm behind the boots).
+   */
   standing: { hip: 35, knee: 8, waist: 5, neck: 0, arms: ARMS_DOWN },
   /**
-   * the in-run's crouch: knees bent 30 deg, trunk forward over them, arms reaching forward. With
-   * the shins square to the skis, a COM over the boots needs the trunk well forward of the thighs.
+   * the in-run's crouch: knees bent 20 deg, trunk forward over them, arms reaching forward; 59 deg
+   * of hip flexion is where the balance settles it on flat snow. A deeper crouch carries the hips
+   * back further than the trunk can bring the COM forward: at 30 deg of knee the hips reached the
+   * balance's limit (20 deg past the pose) with the trunk nearly level and the COM still 3 cm
+   * behind the boots.
    */
   inrun: { hip: 59, knee: 20, waist: 15, neck: -15, arms: ARMS_FORWARD },
 } as const satisfies Record<string, SkierPose>;

@@ -58,6 +58,9 @@ export function skierArena(pose: SkierPose, slopeDeg: number, held: boolean): Sk
   }
   for (const l of character.links) physics.addBody(l.body);
   for (const j of character.joints) physics.world.addConstraint(j);
+  // the rows take every contact of the ski's body, the boot's on the bar too (their mean normal
+  // tilts a little toward the slope's fall line, and N includes the bar's push): enough for a
+  // skier held still, where the friction has little to do
   const friction = ['skiL', 'skiR'].map((name) => {
     const link = character.linkByName.get(name)!;
     // the ski's forward axis is its table z, seen from its rotated principal frame

@@ -18,7 +18,8 @@ describe('the skier held on a 22 deg in-run', () => {
     expect(w.finite).toBe(true);
     // measured: the slope's pull meets the bar and sways the upper body forward 4 cm in the first
     // 0.3 s (4.3 cm at most), then back (the hips lean it 5 deg less than on the flat, where the COM
-    // is over the boots perpendicular to the slope); in the last 2 s the COM moves 0.3 mm
+    // is over the boots perpendicular to the slope); in the last 2 s the COM moves 1.1 mm as
+    // the last of the sway dies away
     expect(w.comDrift).toBeLessThan(0.06);
     expect(w.settledDrift).toBeLessThan(0.002);
     expect(w.separation).toBeLessThan(0.001);
