@@ -1,5 +1,5 @@
 /**
- * The skier held at the start of an in-run: on snow inclined 22 deg (the FIS in-run is 20-25 deg),
+ * The skier held at the start of an in-run: on snow inclined 20 and 25 deg (the FIS in-run's range),
  * its boots against a start bar, under its balance, it settles within its first 3 s and then stands
  * still and upright, perpendicular to the slope, with its COM over the middle of its boots.
  */
@@ -11,32 +11,33 @@ import { skiForward, skierArena, watch } from './arena';
 
 const deg = Math.PI / 180;
 
-describe('the skier held on a 22 deg in-run', () => {
-  it('stands 5 s against the start bar: settled, upright, the joints together', () => {
-    const arena = skierArena(SKIER_POSES.standing, 22, true);
-    const w = watch(arena, 5, 2);
-    expect(w.finite).toBe(true);
-    // measured: the slope's pull meets the bar and sways the upper body forward 4 cm in the first
-    // 0.3 s (4.3 cm at most), then back (the hips lean it 5 deg less than on the flat, where the COM
-    // is over the boots perpendicular to the slope); in the last 2 s the COM moves 1.1 mm as
-    // the last of the sway dies away
-    expect(w.comDrift).toBeLessThan(0.06);
-    expect(w.settledDrift).toBeLessThan(0.002);
-    expect(w.separation).toBeLessThan(0.001);
-    expect(w.worstRoll).toBeLessThan(0.5 * deg);
-    // the trunk (pelvis to head) 33-42 deg forward of the slope's normal all along: upright, not folded
-    expect(w.trunkPitch[0]).toBeGreaterThan(25 * deg);
-    expect(w.trunkPitch[1]).toBeLessThan(50 * deg);
-    // the skis stay on the snow and the bar, carrying at least the weight's component into the slope
-    const weight = arena.character.totalMass * GRAVITY;
-    expect(w.leastSupport).toBeGreaterThan(weight * Math.cos(22 * deg));
-    const { along, lean, lateral } = arena.balance.measure();
-    expect(Math.abs(along)).toBeLessThan(0.003);
-    expect(Math.abs(lean)).toBeLessThan(0.2 * deg);
-    expect(Math.abs(lateral)).toBeLessThan(0.002);
-    // the skis lie flat on the snow (their forward axis in the slope's plane)
-    const normal = arena.surface.vmult(new Vec3(0, 1, 0));
-    for (const ski of ['skiL', 'skiR'])
-      expect(Math.abs(skiForward(arena.character, ski).dot(normal))).toBeLessThan(Math.sin(0.5 * deg));
-  });
+describe('the skier held at the top of an in-run', () => {
+  for (const slope of [20, 25])
+    it(`stands 5 s against the start bar at ${slope} deg: settled, upright, the joints together`, () => {
+      const arena = skierArena(SKIER_POSES.standing, slope, true);
+      const w = watch(arena, 5, 2);
+      expect(w.finite).toBe(true);
+      // measured: the slope's pull meets the bar and sways the upper body forward 4 cm in the first
+      // 0.3 s (4.1 cm at most at 20 deg, 4.5 cm at 25), then back (the hips lean it 5 deg less than on the flat, where the COM
+      // is over the boots perpendicular to the slope); in the last 2 s the COM moves 1.1-1.2 mm as
+      // the last of the sway dies away
+      expect(w.comDrift).toBeLessThan(0.06);
+      expect(w.settledDrift).toBeLessThan(0.002);
+      expect(w.separation).toBeLessThan(0.001);
+      expect(w.worstRoll).toBeLessThan(0.5 * deg);
+      // the trunk (pelvis to head) 33-43 deg forward of the slope's normal all along: upright, not folded
+      expect(w.trunkPitch[0]).toBeGreaterThan(25 * deg);
+      expect(w.trunkPitch[1]).toBeLessThan(50 * deg);
+      // the skis stay on the snow and the bar, carrying at least the weight's component into the slope
+      const weight = arena.character.totalMass * GRAVITY;
+      expect(w.leastSupport).toBeGreaterThan(weight * Math.cos(slope * deg));
+      const { along, lean, lateral } = arena.balance.measure();
+      expect(Math.abs(along)).toBeLessThan(0.003);
+      expect(Math.abs(lean)).toBeLessThan(0.2 * deg);
+      expect(Math.abs(lateral)).toBeLessThan(0.002);
+      // the skis lie flat on the snow (their forward axis in the slope's plane)
+      const normal = arena.surface.vmult(new Vec3(0, 1, 0));
+      for (const ski of ['skiL', 'skiR'])
+        expect(Math.abs(skiForward(arena.character, ski).dot(normal))).toBeLessThan(Math.sin(0.5 * deg));
+    });
 });
