@@ -5,12 +5,12 @@
  * and 22 internal dofs, and every dof's gains in every phase are A.4's.
  */
 import { describe, expect, it } from 'vitest';
-import { Quaternion, Vec3 } from 'cannon-es';
+import { Box, Quaternion, Sphere, Vec3 } from 'cannon-es';
 import { buildCharacter, placeCharacter, tableOrientation } from '../../../src/sim/character/build';
 import { maxJointSeparation } from '../../../src/sim/character/measure';
 import { PHASES } from '../../../src/sim/character/table';
 import { DIVER } from '../../../src/sports/diving/diver';
-import { SKIER, SKIER_GAINS, SKIER_SEGMENTS } from '../../../src/sports/aerials/skier';
+import { SKI_BASE, SKI_HALF, SKIER, SKIER_GAINS, SKIER_SEGMENTS } from '../../../src/sports/aerials/skier';
 import { SKIER_BALANCE, SKIER_LANDMARKS } from '../../../src/sports/aerials/landmarks';
 import { SKIER_POSES, skierPose } from '../../../src/sports/aerials/pose';
 
@@ -144,6 +144,34 @@ describe('the skier (tables A.3, A.4)', () => {
       const rad = Math.PI / 180;
       const pitch = Math.atan2(-along.y, along.z);
       expect(pitch).toBeCloseTo((pose.knee - pose.hip) * rad, 9);
+    }
+  });
+
+  it('rests each ski on spheres along its base, its box drawn but never colliding', () => {
+    placeCharacter(skier, new Vec3(0, 0, 0), new Quaternion(), {});
+    for (const side of ['L', 'R']) {
+      const body = skier.linkByName.get(`ski${side}`)!.body;
+      const boxes = body.shapes.filter((s): s is Box => s instanceof Box);
+      const ski = boxes.filter((b) => Math.abs(b.halfExtents.z - SKI_HALF[2]) < 1e-12);
+      expect(ski).toHaveLength(1);
+      expect(ski[0].collisionFilterMask).toBe(0);
+      // the shin and the boot collide
+      for (const b of boxes) if (b !== ski[0]) expect(b.collisionFilterMask).not.toBe(0);
+      const spheres = body.shapes
+        .map((shape, i) => ({ shape, i }))
+        .filter((x): x is { shape: Sphere; i: number } => x.shape instanceof Sphere);
+      expect(spheres).toHaveLength(10);
+      const z: number[] = [];
+      for (const { shape, i } of spheres) {
+        // the pelvis's centre of mass at the origin, unturned: the world frame is the table's
+        const centre = body.pointToWorldFrame(body.shapeOffsets[i]);
+        expect(centre.y - shape.radius).toBeCloseTo(SKI_BASE, 12);
+        z.push(centre.z);
+      }
+      // from the tail to the tip, within the ski's length
+      expect(Math.min(...z)).toBeGreaterThan(0.094 - SKI_HALF[2]);
+      expect(Math.max(...z)).toBeLessThan(0.094 + SKI_HALF[2]);
+      expect(Math.max(...z) - Math.min(...z)).toBeGreaterThan(1.4);
     }
   });
 });
