@@ -91,10 +91,10 @@ export interface BalanceDofs {
  * the hips' target moves at the rate that would cancel the error in this time), about the time of
  * a person's postural corrections. The first design set the target to the hips' angle plus the
  * whole correction each step, as the ankles do: a stiff spring on the COM, whose torque pitched
- * the skis on their tails and tips, which tilted the frame the lean is measured in, and the loop
- * rang between its limits at 8 Hz with the skis hopping off the snow. As an integral action,
- * measured on the skier (in tests/sports/aerials/arena.ts): 0.25 s settles on flat
- * snow but rings at 1.4 Hz, 2-3 cm either way, held at the boots on a 22 deg slope; 0.5 s rings
+ * the supports on their ends, which tilted the frame the lean is measured in, and the loop rang
+ * between its limits at 8 Hz with the supports hopping off the ground. As an integral action,
+ * measured on the aerials skier (in tests/sports/aerials/arena.ts): 0.25 s settles on flat
+ * ground but rings at 1.4 Hz, 2-3 cm either way, held at the feet on a 22 deg incline; 0.5 s rings
  * there more slowly, halving each swing; 1 s settles on both without overshoot of note.
  */
 export const HIP_LEAN_TIME = 1;
@@ -229,7 +229,7 @@ export class BalanceController {
   /**
    * The same measures perpendicular to the supports: up is their mean up axis, forward their mean
    * forward axis on the plane it is normal to, the pivot their support points (or centres), and the
-   * COM's speeds are relative to the supports' (a skier sliding at 20 m/s is not leaning for it).
+   * COM's speeds are relative to the supports' (a body sliding at 20 m/s is not leaning for it).
    */
   private measureOnSupports(): BalanceState {
     centerOfMass(this.character, this.com, this.comVel);
@@ -278,18 +278,18 @@ export class BalanceController {
   }
 
   /**
-   * The hip strategy, for a character without ankles (the skier, whose shins are fixed square to
-   * skis 1.5 m long). With the ankles fixed there is no inverted pendulum to balance fore and aft:
-   * the skis' length is the support, and the COM is statically stable anywhere over it. What the
-   * lean needs is to place the COM where the action wants it (by default over the middle of the
-   * boots, perpendicular to the skis: a coach's "stay perpendicular to the slope, weight over the
-   * middle of the foot"), against the knees bending (which carries the hips back) and the arms
-   * moving. The hips do it: both turn the pelvis and all above it (about 60 % of the mass) about
-   * their common axis, which moves the COM along the skis by `lever` (m/rad, from the bodies'
-   * places each step) per radian. The hips' target is offset from the pose's, the offset moving at
-   * the rate that would cancel the lean error in HIP_LEAN_TIME (an integral action, so it settles
-   * on the target whatever gravity's torque about the hips), within HIP_REACH of the pose. The knees
-   * and the waist keep the pose's angles: a crouch's knee bend is the user's.
+   * The hip strategy, for a character without ankles whose shins are fixed square to long
+   * supports (the aerials skier on 1.5 m skis). With the ankles fixed there is no inverted pendulum
+   * to balance fore and aft: the supports' length is the base, and the COM is statically stable
+   * anywhere over it. What the lean needs is to place the COM where the action wants it (by default
+   * over `supportPoint`, perpendicular to the supports: the middle of the feet, with the body square
+   * to the surface it slides on), against the knees bending (which carries the hips back) and the
+   * arms moving. The hips do it: both turn the pelvis and all above it (about 60 % of the mass)
+   * about their common axis, which moves the COM along the supports by `lever` (m/rad, from the
+   * bodies' places each step) per radian. The hips' target is offset from the pose's, the offset
+   * moving at the rate that would cancel the lean error in HIP_LEAN_TIME (an integral action, so it
+   * settles on the target whatever gravity's torque about the hips), within HIP_REACH of the pose.
+   * The knees and the waist keep the pose's angles: a crouch's knee bend is the action's.
    */
   private hipLean(state: BalanceState, targetLean: number, previous: readonly number[]): void {
     const offsets = this.pose.offsets;
