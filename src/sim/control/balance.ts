@@ -93,11 +93,22 @@ export interface BalanceDofs {
  * whole correction each step, as the ankles do: a stiff spring on the COM, whose torque pitched
  * the supports on their ends, which tilted the frame the lean is measured in, and the loop rang
  * between its limits at 8 Hz with the supports hopping off the ground. As an integral action,
- * measured on the aerials skier (in tests/sports/aerials/arena.ts): 0.25 s settles on flat
- * ground but rings at 1.4 Hz, 2-3 cm either way, held at the feet on a 22 deg incline; 0.5 s rings
- * there more slowly, halving each swing; 1 s settles on both without overshoot of note.
+ * measured on the aerials skier (in tests/sports/aerials/arena.ts), before HIP_LEAN_DAMPING: 0.25 s
+ * settled on flat ground but rang at 1.4 Hz, 2-3 cm either way, held at the feet on a 22 deg
+ * incline; 0.5 s rang there more slowly, halving each swing; 1 s settled on both. With the damping
+ * 0.5 s rang everywhere (1-2 cm on flat ground, the supports nearly unloaded at 25 deg) and 1 s
+ * settles on every arena and with every phase's gains.
  */
 export const HIP_LEAN_TIME = 1;
+/**
+ * s: lean-rate feedback of the hip strategy, added to the lean error it integrates. With the soft
+ * landing gains (hips and knees 400 N m/rad) the integral alone rang: the hips' push bends the
+ * knees, which carries the hips back, so the COM answers the hips late, and standing under those
+ * gains swung 2-3 cm either way with a 2 s period and hardly decayed over 8 s; with 0.3-0.6 s of
+ * this it settles within 2-3 s, and the stance gains settle with less sway (measured on the
+ * aerials skier, tests/sports/aerials).
+ */
+export const HIP_LEAN_DAMPING = 0.5;
 /** rad/s: the fastest the hip strategy moves the hips' target */
 export const HIP_LEAN_RATE = 2;
 /**
@@ -287,8 +298,9 @@ export class BalanceController {
    * arms moving. The hips do it: both turn the pelvis and all above it (about 60 % of the mass)
    * about their common axis, which moves the COM along the supports by `lever` (m/rad, from the
    * bodies' places each step) per radian. The hips' target is offset from the pose's, the offset
-   * moving at the rate that would cancel the lean error in HIP_LEAN_TIME (an integral action, so it
-   * settles on the target whatever gravity's torque about the hips), within HIP_REACH of the pose.
+   * moving at the rate that would cancel the lean error (with HIP_LEAN_DAMPING's lean-rate term) in
+   * HIP_LEAN_TIME (an integral action, so it settles on the target whatever gravity's torque about
+   * the hips), within HIP_REACH of the pose.
    * The knees and the waist keep the pose's angles: a crouch's knee bend is the action's.
    */
   private hipLean(state: BalanceState, targetLean: number, previous: readonly number[]): void {
@@ -300,7 +312,7 @@ export class BalanceController {
       return;
     }
     const distance = Math.sqrt(state.along * state.along + state.up * state.up);
-    const error = (state.lean - targetLean) * distance;
+    const error = (state.lean - targetLean + HIP_LEAN_DAMPING * state.leanRate) * distance;
     // rad/s of the hips' joint coordinate that would move the COM back along by `error` in the time
     const rate = Math.min(HIP_LEAN_RATE, Math.max(-HIP_LEAN_RATE, -error / (lever * HIP_LEAN_TIME)));
     this.hipPitch.forEach((hip, k) => {
