@@ -165,6 +165,22 @@ export const SKIER_SEGMENTS: Readonly<Record<string, string>> = {
   forearmR: 'forearmR',
 };
 
+/** The welded leg's shapes in the order its body holds them (build.ts adds them in table order). */
+const LEG_SHAPES: readonly ShapeSpec[] = [
+  // the shin from the knee to the boot's top
+  { kind: 'box', center: [0.086, -0.66, 0.025], halfExtents: [0.055, 0.18, 0.055] },
+  { kind: 'box', center: BOOT_CENTER, halfExtents: BOOT_HALF },
+  ...skiShapes,
+];
+
+/**
+ * Indices, in the ski link's body.shapes, of the spheres under the ski's base: a contact on one of
+ * them is the ski running on the snow; on the others (shin, boot) the leg itself touched it.
+ */
+export const SKI_BASE_SHAPES: readonly number[] = LEG_SHAPES.flatMap((shape, i) =>
+  shape.kind === 'sphere' && shape.contact !== false ? [i] : [],
+);
+
 export const SKIER: CharacterTable = {
   name: 'skier',
   root: 'pelvis',
@@ -180,12 +196,7 @@ export const SKIER: CharacterTable = {
       name: 'ski',
       sided: true,
       parts: SHIN_BOOT_SKI,
-      shapes: [
-        // the shin from the knee to the boot's top
-        { kind: 'box', center: [0.086, -0.66, 0.025], halfExtents: [0.055, 0.18, 0.055] },
-        { kind: 'box', center: BOOT_CENTER, halfExtents: BOOT_HALF },
-        ...skiShapes,
-      ],
+      shapes: LEG_SHAPES,
     },
     diverLink('chest'),
     diverLink('head'),

@@ -10,7 +10,14 @@ import { buildCharacter, placeCharacter, tableOrientation } from '../../../src/s
 import { maxJointSeparation } from '../../../src/sim/character/measure';
 import { PHASES } from '../../../src/sim/character/table';
 import { DIVER } from '../../../src/sports/diving/diver';
-import { SKI_BASE, SKI_HALF, SKIER, SKIER_GAINS, SKIER_SEGMENTS } from '../../../src/sports/aerials/skier';
+import {
+  SKI_BASE,
+  SKI_BASE_SHAPES,
+  SKI_HALF,
+  SKIER,
+  SKIER_GAINS,
+  SKIER_SEGMENTS,
+} from '../../../src/sports/aerials/skier';
 import { SKIER_BALANCE, SKIER_LANDMARKS } from '../../../src/sports/aerials/landmarks';
 import { SKIER_POSES, skierPose } from '../../../src/sports/aerials/pose';
 
@@ -161,6 +168,8 @@ describe('the skier (tables A.3, A.4)', () => {
         .map((shape, i) => ({ shape, i }))
         .filter((x): x is { shape: Sphere; i: number } => x.shape instanceof Sphere);
       expect(spheres).toHaveLength(10);
+      // the spheres are the shapes the analysis reads as the ski on the snow
+      expect(spheres.map((x) => x.i)).toEqual(SKI_BASE_SHAPES);
       const z: number[] = [];
       for (const { shape, i } of spheres) {
         // the pelvis's centre of mass at the origin, unturned: the world frame is the table's
