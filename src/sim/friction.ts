@@ -3,10 +3,15 @@
  * impulse by mu g m per contact whatever the normal force, 1000x too strong at 1 ms (physics notes
  * 7). Here two tangential rows act at the mean point of the body's contacts, each bounded by
  * mu N h with N the normal force of the previous step: forward (the body's own forward axis on the
- * contact plane) and sideways, each with its own coefficient.
+ * contact plane) and sideways, each with its own coefficient. On a surface whose material changes
+ * from place to place (a terrain chain, contact.ts) `coefficientsOf` gives each contact's pair of
+ * coefficients, and the rows take their mean over the body's contacts.
  */
-import { Body, Constraint, FrictionEquation, Vec3 } from 'cannon-es';
+import { Body, Constraint, FrictionEquation, Vec3, type ContactEquation } from 'cannon-es';
 import type { PhysicsWorld, StepHook } from './world';
+
+/** A contact's friction coefficients along the body's forward axis and across it, written into `out`. */
+export type CoefficientsOf = (contact: ContactEquation, out: { forward: number; side: number }) => void;
 
 export class CoulombFriction extends Constraint implements StepHook {
   /** N: the normal force the body's contacts carried in the last step */
@@ -18,6 +23,7 @@ export class CoulombFriction extends Constraint implements StepHook {
   private readonly point = new Vec3();
   private readonly normal = new Vec3();
   private readonly axis = new Vec3();
+  private readonly pair = { forward: 0, side: 0 };
 
   constructor(
     private readonly physics: PhysicsWorld,
@@ -28,6 +34,8 @@ export class CoulombFriction extends Constraint implements StepHook {
     readonly muSide: number,
     /** the body's forward axis in its own frame */
     private readonly localForward: Vec3 = new Vec3(0, 0, 1),
+    /** per-contact coefficients (they replace muForward and muSide); null: those two everywhere */
+    private readonly coefficientsOf: CoefficientsOf | null = null,
   ) {
     super(ground, body, { collideConnected: true, wakeUpBodies: false });
     this.forward = new FrictionEquation(ground, body, 0);
@@ -41,7 +49,15 @@ export class CoulombFriction extends Constraint implements StepHook {
     const p = this.point.set(0, 0, 0);
     const n = this.normal.set(0, 0, 0);
     let count = 0;
+    let muForward = 0;
+    let muSide = 0;
+    const each = this.coefficientsOf;
     for (const c of contacts) {
+      if (each && (c.bj === this.body || c.bi === this.body)) {
+        each(c, this.pair);
+        muForward += this.pair.forward;
+        muSide += this.pair.side;
+      }
       if (c.bj === this.body) {
         // ri is from bi's centre to the contact point; ni points out of bi (the ground)
         p.x += c.bi.position.x + c.ri.x;
@@ -57,8 +73,15 @@ export class CoulombFriction extends Constraint implements StepHook {
         count++;
       }
     }
+    if (each && count > 0) {
+      muForward /= count;
+      muSide /= count;
+    } else {
+      muForward = this.muForward;
+      muSide = this.muSide;
+    }
     // without a coefficient the rows stay out of the solver: the body's contacts are only tracked
-    const active = count > 0 && this.normalForce > 0 && (this.muForward > 0 || this.muSide > 0);
+    const active = count > 0 && this.normalForce > 0 && (muForward > 0 || muSide > 0);
     this.forward.enabled = this.side.enabled = active;
     if (!active) return;
     p.scale(1 / count, p);
@@ -76,9 +99,9 @@ export class CoulombFriction extends Constraint implements StepHook {
     t.normalize();
     n.cross(t, this.side.t);
     const h = this.physics.h;
-    this.forward.maxForce = this.muForward * this.normalForce * h;
+    this.forward.maxForce = muForward * this.normalForce * h;
     this.forward.minForce = -this.forward.maxForce;
-    this.side.maxForce = this.muSide * this.normalForce * h;
+    this.side.maxForce = muSide * this.normalForce * h;
     this.side.minForce = -this.side.maxForce;
   }
 

@@ -8,7 +8,7 @@
 import { Body, NaiveBroadphase, World } from 'cannon-es';
 import { conserveSpin, endSpin, predictSpin, SpinState } from './gyroscopic';
 import { FlatGSSolver } from './solver';
-import { WorldStepper } from './worldStep';
+import { WorldStepper, type ContactSource } from './worldStep';
 
 /** s: the integration step of the thesis and of every simulation here */
 export const STEP = 0.001;
@@ -77,6 +77,11 @@ export class PhysicsWorld {
 
   addHook(hook: StepHook): void {
     this.hooks.push(hook);
+  }
+
+  /** Contacts of the project's own collision code, made after cannon's narrowphase each step. */
+  addContactSource(source: ContactSource): void {
+    this.stepper.contactSources.push(source);
   }
 
   step(): void {

@@ -37,6 +37,12 @@ const cannonSphereBox = (Narrowphase.prototype as unknown as Record<string, Reso
 const preStepEvent = { type: 'preStep' };
 const postStepEvent = { type: 'postStep' };
 
+/** Contacts found by the project's own collision code (a terrain profile, contact.ts). */
+export interface ContactSource {
+  /** appends this step's contact equations (s: the step) */
+  addContacts(out: ContactEquation[], h: number): void;
+}
+
 /** A resolver of cannon's narrowphase, as getContacts calls it. */
 type Resolver = (
   this: Narrowphase,
@@ -77,6 +83,15 @@ export class WorldStepper {
 
   /** called after the solve and the preStep event, just before the bodies are integrated */
   beforeIntegrate: (() => void) | null = null;
+  /**
+   * Contacts of the project's own (a terrain cannon has no shape for, contact.ts): after the
+   * narrowphase each source appends its ContactEquations to world.contacts, so friction rows and
+   * the contact log see them like cannon's. A source keeps its own equations: only cannon's go
+   * back to cannon's pool.
+   */
+  readonly contactSources: ContactSource[] = [];
+  /** how many of world.contacts cannon's narrowphase made in the last step (the rest are sources') */
+  private cannonContacts = 0;
 
   constructor(readonly world: World) {}
 
@@ -141,12 +156,15 @@ export class WorldStepper {
     const world = this.world;
     const contacts = world.contacts;
     const oldContacts = this.oldContacts;
-    for (let i = 0; i !== contacts.length; i++) oldContacts.push(contacts[i]);
+    for (let i = 0; i !== this.cannonContacts; i++) oldContacts.push(contacts[i]);
     contacts.length = 0;
     const frictionEquations = world.frictionEquations;
     for (let i = 0; i !== frictionEquations.length; i++) this.frictionPool.push(frictionEquations[i]);
     frictionEquations.length = 0;
     this.getContacts(contacts, frictionEquations);
+    this.cannonContacts = contacts.length;
+    const sources = this.contactSources;
+    for (let i = 0; i !== sources.length; i++) sources[i].addContacts(contacts, world.dt);
   }
 
   /** Friction equations, contacts, then every constraint's equations after its update(). */
