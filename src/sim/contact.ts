@@ -1,0 +1,265 @@
+/**
+ * Contact of bodies with a terrain chain (chain.ts), made by the project rather than cannon's
+ * narrowphase. cannon has no shape for a profile of lines and arcs: static boxes per segment give a
+ * sliding box the ghost contacts of their end faces and corners where two boxes meet, and a
+ * Trimesh does not collide with boxes at all (physics notes 8). Here each body carries a set of
+ * contact points in its own frame (the corners of its box, or points along the running surface of
+ * a ski); every step each point below the surface becomes a ContactEquation against the terrain's
+ * static body, with the normal and depth of the surface's closest point. On a chain whose pieces
+ * meet tangentially both are continuous, so a body sliding over a joint feels nothing there.
+ *
+ * The equations are cannon's own class with the world's contact stiffness, appended to
+ * world.contacts after the narrowphase (worldStep.ts ContactSource): the solver, the Coulomb
+ * friction rows (friction.ts, which read each contact's material through `coefficientsOf`) and the
+ * contact log treat them exactly like cannon's contacts.
+ *
+ * Frame: the chain's profile is the world's y-z plane, its s along world +z, its y world y; the
+ * terrain is the same at every x.
+ */
+import { Body, ContactEquation, Quaternion, Vec3 } from 'cannon-es';
+import type { SurfaceHit, TerrainChain } from './chain';
+import type { ContactSource } from './worldStep';
+import type { PhysicsWorld } from './world';
+import { GROUP_CHARACTER, GROUP_ENVIRONMENT } from './character/build';
+
+/** SPOOK stiffness (N/m) and relaxation (steps) of the contacts: the world's default contact's. */
+export const CONTACT_STIFFNESS = 1e7;
+export const CONTACT_RELAXATION = 3;
+/**
+ * m: how far beyond a body's points its centre may be above the surface before its points are
+ * tested at all, as a multiple of its points' reach: 3 covers slopes up to 70 deg (1 / cos 70 deg).
+ */
+const SKIP_FACTOR = 3;
+
+/**
+ * A body's flat running face: its bottom (-y) face of half extents hx (across) and hz (along), hy
+ * below its centre, in its own frame.
+ */
+export interface RunningFace {
+  readonly hx: number;
+  readonly hy: number;
+  readonly hz: number;
+}
+
+interface Tracked {
+  readonly body: Body;
+  readonly points: readonly Vec3[];
+  readonly face: RunningFace | null;
+  /** m: the largest distance of a point from the body's centre */
+  readonly reach: number;
+  /** per point, this step: depth (0: not inside), piece, surface s y, normal s y, point x y z */
+  readonly hits: Float64Array;
+}
+
+/** numbers per point in Tracked.hits */
+const HIT = 9;
+
+export class TerrainContact implements ContactSource {
+  private readonly tracked: Tracked[] = [];
+  /** the equations made so far; those of this step are the first `used` */
+  private readonly pool: ContactEquation[] = [];
+  private used = 0;
+  /** each pool entry's index in the pool */
+  private readonly slot = new Map<ContactEquation, number>();
+  /** per pool entry: the chain piece its contact is on */
+  private pieceOfEquation = new Int32Array(64);
+  private readonly hit: SurfaceHit = { piece: 0, s: 0, y: 0, ns: 0, ny: 1, distance: 0 };
+  private readonly world = new Vec3();
+  private readonly local = new Vec3();
+  private readonly inverse = new Quaternion();
+  private readonly up = new Vec3();
+  private readonly across = new Vec3();
+
+  constructor(
+    readonly chain: TerrainChain,
+    /** the terrain's static body (at the origin, unturned: the chain's frame is the world's) */
+    readonly ground: Body,
+  ) {
+    const p = ground.position;
+    const q = ground.quaternion;
+    if (p.x !== 0 || p.y !== 0 || p.z !== 0 || q.x !== 0 || q.y !== 0 || q.z !== 0) {
+      throw new Error('the terrain body must sit at the origin, unturned');
+    }
+  }
+
+  /**
+   * Tracks a body's contact points (its own frame, m) and, for a runner, its running face: the
+   * points alone would let a crest's edge (a lip) sink into the face between two of them, and then
+   * throw the body off when a point reached it. A runner's points come in pairs across it, from
+   * tail to tip (runnerPoints).
+   */
+  addBody(body: Body, points: readonly Vec3[], face: RunningFace | null = null): void {
+    const reach = Math.max(0, ...points.map((p) => p.length()));
+    if (face && points.length % 2 !== 0) throw new Error('a runner has its points in pairs (runnerPoints)');
+    const hits = new Float64Array(points.length * HIT);
+    this.tracked.push({ body, points: points.map((p) => p.clone()), face, reach, hits });
+  }
+
+  /** The chain piece a contact of this step is on (-1: not one of this source's). */
+  pieceOf(contact: ContactEquation): number {
+    const i = this.slot.get(contact);
+    return i !== undefined && i < this.used ? this.pieceOfEquation[i] : -1;
+  }
+
+  /** The material of the piece a contact is on (undefined: not one of this source's). */
+  materialOf(contact: ContactEquation): unknown {
+    const k = this.pieceOf(contact);
+    return k < 0 ? undefined : this.chain.materials[this.chain.pieces[k].material];
+  }
+
+  addContacts(out: ContactEquation[], h: number): void {
+    this.used = 0;
+    const chain = this.chain;
+    const hit = this.hit;
+    const w = this.world;
+    for (let b = 0; b < this.tracked.length; b++) {
+      const t = this.tracked[b];
+      const { body, points, reach, face, hits } = t;
+      const c = body.position;
+      if (c.y - chain.heightAt(c.z) > SKIP_FACTOR * reach) continue;
+      if (face) this.crestsOnFace(body, face, out, h);
+      let first = -1;
+      let last = -1;
+      let deepest = -1;
+      let depth = 0;
+      for (let k = 0; k < points.length; k++) {
+        const o = k * HIT;
+        hits[o] = 0;
+        body.quaternion.vmult(points[k], w);
+        w.vadd(c, w);
+        if (w.y >= chain.heightAt(w.z)) continue;
+        // the closest point among the pieces near enough: inside the terrain by at most the reach
+        if (!chain.closest(w.z, w.y, reach + 1, hit) || hit.distance >= 0) continue;
+        hits[o] = -hit.distance;
+        hits[o + 1] = hit.piece;
+        hits[o + 2] = hit.s;
+        hits[o + 3] = hit.y;
+        hits[o + 4] = hit.ns;
+        hits[o + 5] = hit.ny;
+        hits[o + 6] = w.x;
+        hits[o + 7] = w.y;
+        hits[o + 8] = w.z;
+        const station = face ? k >> 1 : k;
+        if (first < 0) first = station;
+        last = station;
+        if (-hit.distance > depth) {
+          depth = -hit.distance;
+          deepest = station;
+        }
+      }
+      if (first < 0) continue;
+      for (let k = 0; k < points.length; k++) {
+        const o = k * HIT;
+        if (hits[o] === 0) continue;
+        // a runner keeps its patch's two ends and its deepest point: a flat ski's load then rests
+        // on the same few contacts whether it lies on a line or straddles a curve, so its stiffness
+        // does not jump sixfold when its whole face comes down at once (the spike of 26 points
+        // catching a ski that leaves a transition's arc for the table)
+        const station = face ? k >> 1 : k;
+        if (face && station !== first && station !== last && station !== deepest) continue;
+        const eq = this.take(body, hits[o + 1], h);
+        eq.ni.set(0, hits[o + 5], hits[o + 4]);
+        eq.ri.set(hits[o + 6], hits[o + 3], hits[o + 2]);
+        eq.rj.set(hits[o + 6] - c.x, hits[o + 7] - c.y, hits[o + 8] - c.z);
+        out.push(eq);
+      }
+    }
+  }
+
+  /**
+   * Each crest edge (a line across the terrain) that has risen into the body through its running
+   * face: two contacts, where the edge crosses the face's long sides, pushing along the face's
+   * normal by the edge's height above the face.
+   */
+  private crestsOnFace(body: Body, face: RunningFace, out: ContactEquation[], h: number): void {
+    const crests = this.chain.crests;
+    const c = body.position;
+    const q = body.quaternion;
+    const local = this.local;
+    for (let k = 0; k < crests.length; k++) {
+      const [cs, cy] = crests[k];
+      if (Math.abs(cs - c.z) > face.hz + face.hy + 0.1) continue;
+      // the edge's point under the body's centre, in the body's frame
+      this.world.set(0, cy - c.y, cs - c.z);
+      q.conjugate(this.inverse).vmult(this.world, local);
+      const depth = local.y + face.hy;
+      if (depth <= 0 || local.y > 0 || Math.abs(local.z) > face.hz) continue;
+      q.vmult(this.up.set(0, 1, 0), this.up);
+      q.vmult(this.across.set(1, 0, 0), this.across);
+      const piece = this.chain.pieceAt(cs);
+      for (const side of [-face.hx, face.hx]) {
+        // where the edge (along world x) meets the face's long side: x from the body's across axis
+        const x = c.x + side * this.across.x;
+        const eq = this.take(body, piece, h);
+        eq.ni.copy(this.up);
+        eq.ri.set(x, cy, cs);
+        eq.rj.set(x - c.x, cy - c.y, cs - c.z).addScaledVector(-depth, this.up, eq.rj);
+        out.push(eq);
+      }
+    }
+  }
+
+  private take(body: Body, piece: number, h: number): ContactEquation {
+    if (this.used === this.pool.length) {
+      const made = new ContactEquation(this.ground, body);
+      this.slot.set(made, this.pool.length);
+      this.pool.push(made);
+      if (this.pool.length > this.pieceOfEquation.length) {
+        const grown = new Int32Array(this.pieceOfEquation.length * 2);
+        grown.set(this.pieceOfEquation);
+        this.pieceOfEquation = grown;
+      }
+    }
+    const i = this.used++;
+    const eq = this.pool[i];
+    eq.bi = this.ground;
+    eq.bj = body;
+    eq.enabled = true;
+    eq.restitution = 0;
+    eq.setSpookParams(CONTACT_STIFFNESS, CONTACT_RELAXATION, h);
+    this.pieceOfEquation[i] = piece;
+    return eq;
+  }
+}
+
+/** A chain's terrain in a world: its static body (at the origin) and the contact source. */
+export interface TerrainInWorld {
+  readonly chain: TerrainChain;
+  readonly ground: Body;
+  readonly contact: TerrainContact;
+}
+
+/** Puts a terrain chain into a physics world (add the bodies that touch it to `contact`). */
+export function addTerrain(physics: PhysicsWorld, chain: TerrainChain): TerrainInWorld {
+  const ground = new Body({ mass: 0, type: Body.STATIC });
+  // no shape: cannon's narrowphase never sees it, the groups only say what it is
+  ground.collisionFilterGroup = GROUP_ENVIRONMENT;
+  ground.collisionFilterMask = GROUP_CHARACTER;
+  physics.addBody(ground);
+  const contact = new TerrainContact(chain, ground);
+  physics.addContactSource(contact);
+  return { chain, ground, contact };
+}
+
+/** The eight corners of a box of these half extents (m), in its own frame. */
+export function boxCorners(hx: number, hy: number, hz: number): Vec3[] {
+  const out: Vec3[] = [];
+  for (const x of [-hx, hx])
+    for (const y of [-hy, hy]) for (const z of [-hz, hz]) out.push(new Vec3(x, y, z));
+  return out;
+}
+
+/**
+ * Points along the two long bottom edges of a runner (a ski, a sled's runner) and across its ends:
+ * `count` points per edge from tail to tip, at height -hy, in its own frame (x across, z along).
+ * Spaced at most length / (count - 1) apart, so a flat runner on a crest of radius R sinks between
+ * two points by at most spacing^2 / (8 R) (1.4 mm at 0.24 m on a 5 m crest).
+ */
+export function runnerPoints(hx: number, hy: number, hz: number, count: number): Vec3[] {
+  const out: Vec3[] = [];
+  for (let i = 0; i < count; i++) {
+    const z = -hz + (2 * hz * i) / (count - 1);
+    out.push(new Vec3(-hx, -hy, z), new Vec3(hx, -hy, z));
+  }
+  return out;
+}
