@@ -1,0 +1,79 @@
+/**
+ * The numbers of the aerial site, each with where it comes from: [S] stated by the source, [C] a
+ * design choice or a computation (../shared/domain/aerials-halfpipe.md and aerials_site.json, whose
+ * `proposed_profile` this follows). Lengths in m along the surface, angles in degrees from the
+ * horizontal (+ up in the direction of travel).
+ */
+
+/** The in-run: 20-25 deg, 60-70 m [S FIS wiki, Aerial Rules and Procedures]; the upper angle, the middle length. */
+export const INRUN = { angleDeg: 25, lengthM: 65 } as const;
+/** m: in-run to table transition radius [C]: about 1 g of normal acceleration at 17 m/s; FIS's value not found */
+export const INRUN_TRANSITION_RADIUS_M = 30;
+/** m: flat table from the transition's end to the kicker's toe [C]; FIS's table length not found */
+export const RUNUP_M = 6;
+
+/**
+ * Thesis Table 5.1. D to G are read as the slopes of successive straight segments of the ridden
+ * surface, lengths along the surface, from the lip (D, the last 1 m) down to the table (G): the
+ * reading of aerials_site.json `D_to_G_reading_along_profile` (small: 2.39 m high, 6.32 m long;
+ * big: 2.60 m, 6.18 m).
+ *
+ * A, B and C name distances in the thesis's Figure 5.9, which the text extraction lost (nor is the
+ * CFSA page it came from to be found). They are kept here and not used to build the surface: no
+ * reading of them agrees with D-G for both kickers (aerials_site.json `A_B_C_interpretation`). The
+ * likeliest reading, B the kicker's height (3.25 / 3.65 m, inside FIS's 2-4 m, nearest the
+ * horizontal-run reading of D-G, 2.98 / 3.44 m), and A and C horizontal lengths (the kicker's base
+ * and its distance to the knoll, order unknown), contradicts the along-the-surface heights by
+ * 0.9-1.0 m; the lip-to-knoll distance is therefore a design choice below, not C.
+ */
+export const KICKERS = {
+  small: {
+    A: 6.7,
+    B: 3.25,
+    C: 5.95,
+    /** [slope deg, length m] from the table up to the lip: G, F, E, D */
+    segments: [
+      [5, 2],
+      [13, 2],
+      [30, 2],
+      [50, 1],
+    ],
+  },
+  big: {
+    A: 8.1,
+    B: 3.65,
+    C: 6.7,
+    segments: [
+      [6, 2],
+      [14, 2],
+      [33, 2],
+      [55, 1],
+    ],
+  },
+} as const;
+export type KickerSize = keyof typeof KICKERS;
+export const KICKER_SIZES = Object.keys(KICKERS) as KickerSize[];
+
+/**
+ * The joints of the kicker's segments (table-G, G-F, F-E, E-D) are rounded by tangent arcs, so a ski
+ * is not kicked at a corner: each arc's tangent length (from the corner to where the arc meets each
+ * line) is this share of the shorter of its two segments [C]. At one half the lines meet the arcs
+ * at the middles of G, F and E and half a metre from both ends of E... the arcs' radii: small
+ * 22.9, 14.3, 6.7, 2.8 m; big 19.1, 12.7, 5.9, 2.6 m. The lip keeps the last 0.5 m of D straight
+ * at exactly D's angle, so the take-off angle is the thesis's; the corner points stay on the lines
+ * of the thesis's segments, so the lip's height and place are those of the straight reading.
+ */
+export const KICKER_FILLET_SHARE = 0.5;
+
+/** m: horizontal distance from the lip to the kicker's back foot on the table (its back face is not ridden) [C] */
+export const KICKER_BACK_M = 1;
+/** m: horizontal distance from the lip to the knoll's start [C], between the 4-8 m landing distances of yumping [W] */
+export const LIP_TO_KNOLL_M = 4;
+/** m: knoll radius [C]; FIS's value not found */
+export const KNOLL_RADIUS_M = 5;
+/** landing hill: 37 +/- 1 deg [S FIS wiki], 25-30 m [S Wikipedia] */
+export const LANDING = { angleDeg: 37, lengthM: 30 } as const;
+/** m: landing hill to out-run transition radius [C] */
+export const OUTRUN_TRANSITION_RADIUS_M = 25;
+/** m: flat out-run [C]; not found */
+export const OUTRUN_M = 40;

@@ -1,0 +1,221 @@
+/**
+ * The aerial site's side profile, one lane per kicker (small, big): in-run, transition, table,
+ * the thesis's kicker (Table 5.1), its back face, the table to the knoll, the knoll, the 37 deg
+ * landing hill, its transition and the out-run, as a chain of lines and arcs with a snow material
+ * per piece (src/sim/chain.ts), and the places the analysis needs: the lip, the table's height, the
+ * start positions on the in-run, the landing area.
+ *
+ * World frame: downhill is +z (the skier faces +z, as every character is built), y up, x across
+ * (the site is the same at every x). The origin is the knoll's start at the table's height
+ * (aerials_site.json's frame): the table top is y = 0, the lip 4 m uphill of the origin.
+ */
+import { Vec3, type Body } from 'cannon-es';
+import { ChainBuilder, type TerrainChain } from '../../sim/chain';
+import { addTerrain, type TerrainInWorld } from '../../sim/contact';
+import { CoulombFriction, type CoefficientsOf } from '../../sim/friction';
+import { atan2, cos, sin } from '../../sim/detmath';
+import type { PhysicsWorld } from '../../sim/world';
+import {
+  INRUN,
+  INRUN_TRANSITION_RADIUS_M,
+  KICKER_BACK_M,
+  KICKER_FILLET_SHARE,
+  KICKERS,
+  KNOLL_RADIUS_M,
+  LANDING,
+  LIP_TO_KNOLL_M,
+  OUTRUN_M,
+  OUTRUN_TRANSITION_RADIUS_M,
+  RUNUP_M,
+  type KickerSize,
+} from './data/site';
+import { CHOPPED, GROOMED, type SnowMaterial } from './snow';
+
+const DEG = Math.PI / 180;
+
+/** The snow of each piece, by index into SITE_MATERIALS. */
+export const SITE_MATERIALS: readonly SnowMaterial[] = [GROOMED, CHOPPED];
+const GROOMED_SNOW = 0;
+const CHOPPED_SNOW = 1;
+
+/** A point of the profile (m, world z and y) and the surface's slope there. */
+export interface SitePoint {
+  readonly z: number;
+  readonly y: number;
+  /** deg: the surface's heading in the direction of travel (+ rising, - falling) */
+  readonly angleDeg: number;
+}
+
+/**
+ * A start position on the in-run: the speed class it is placed for (the real take-off speeds of
+ * aerials_site.json `takeoff_speeds`) and its distance down the in-run from the top, along the
+ * surface. The distances were found by sliding the 95.2 kg test sled (the thesis skier's mass,
+ * standing drag area) down each lane: tests/sports/aerials/takeoffSpeed.test.ts measures them.
+ */
+export interface StartPosition {
+  readonly name: 'single' | 'double' | 'triple';
+  /** m along the in-run from its top */
+  readonly distanceDownM: number;
+  /**
+   * km/h: the real take-off speeds of that class: single ~24 mph = 38.6 km/h and double ~30 mph =
+   * 48.3 km/h (the Independent [S], "approximately": taken +/- 2 mph), triple 57.9 (36 mph, the
+   * Independent) to 70 km/h (FIS wiki) [S], the sources' extremes
+   */
+  readonly speedKmh: readonly [number, number];
+}
+
+export const START_POSITIONS: readonly StartPosition[] = [
+  { name: 'single', distanceDownM: 39, speedKmh: [35.4, 41.8] },
+  { name: 'double', distanceDownM: 27, speedKmh: [45.1, 51.5] },
+  { name: 'triple', distanceDownM: 0, speedKmh: [57.9, 70] },
+];
+
+export interface AerialSite {
+  readonly kicker: KickerSize;
+  /** the profile: s along world z, y world y; materials are SnowMaterials */
+  readonly chain: TerrainChain;
+  /** m: the table top's height (world y) */
+  readonly tableHeight: number;
+  /** the top of the in-run */
+  readonly inrunTop: SitePoint;
+  /** the take-off edge: the kicker's last point, at its take-off angle */
+  readonly lip: SitePoint;
+  /** m: the kicker's height above the table */
+  readonly kickerHeight: number;
+  /** where the knoll starts (the table's end), where the 37 deg hill starts and ends */
+  readonly knoll: SitePoint;
+  readonly landingStart: SitePoint;
+  readonly landingEnd: SitePoint;
+  /**
+   * m, world z: the landing area, from the knoll's start to the end of the landing hill (the
+   * thesis's landing metric integrates to "the end of the landing area")
+   */
+  readonly landingArea: { readonly fromZ: number; readonly toZ: number };
+  readonly starts: readonly StartPosition[];
+  /** The point `distanceDownM` down the in-run from its top, along the surface. */
+  readonly startPoint: (distanceDownM: number) => SitePoint;
+}
+
+/**
+ * Builds one lane's profile and names its places. `materials` replaces the snow (groomed, then
+ * chopped: SITE_MATERIALS), e.g. with the thesis's for comparison.
+ */
+export function buildSite(
+  kicker: KickerSize,
+  materials: readonly SnowMaterial[] = SITE_MATERIALS,
+): AerialSite {
+  const b = new ChainBuilder([0, 0], -INRUN.angleDeg * DEG);
+  b.mark('top');
+  b.line('in-run', GROOMED_SNOW, INRUN.lengthM);
+  b.arcTo('transition', GROOMED_SNOW, INRUN_TRANSITION_RADIUS_M, 0);
+  b.mark('table');
+  // the kicker's straight segments, from the table up; each joint rounded by a tangent arc
+  const lines: { name: string; angle: number; length: number }[] = [
+    { name: 'table', angle: 0, length: RUNUP_M },
+    ...KICKERS[kicker].segments.map(([deg, length], i) => ({
+      name: `kicker ${'GFED'[i]}`,
+      angle: deg * DEG,
+      length,
+    })),
+  ];
+  const tangent = lines.slice(1).map((l, i) => KICKER_FILLET_SHARE * Math.min(l.length, lines[i].length));
+  lines.forEach((l, i) => {
+    const before = i > 0 ? tangent[i - 1] : 0;
+    const after = i < tangent.length ? tangent[i] : 0;
+    b.line(l.name, GROOMED_SNOW, l.length - before - after);
+    if (i < tangent.length) {
+      const next = lines[i + 1];
+      const half = (next.angle - l.angle) / 2;
+      b.arcTo(`${l.name} to ${next.name}`, GROOMED_SNOW, (after * cos(half)) / sin(half), next.angle);
+    }
+  });
+  b.mark('lip');
+  const lipAngle = lines[lines.length - 1].angle;
+  // the back face down to the table, then the table on to the knoll: where the two meet is found
+  // from the lip's height, known only once the kicker is built
+  const lipHeight = b.at('lip')[1] - b.at('table')[1];
+  b.turn(atan2(-lipHeight, KICKER_BACK_M));
+  b.line('kicker back', GROOMED_SNOW, Math.sqrt(KICKER_BACK_M * KICKER_BACK_M + lipHeight * lipHeight));
+  b.turn(0);
+  b.line('table to knoll', GROOMED_SNOW, LIP_TO_KNOLL_M - KICKER_BACK_M);
+  b.mark('knoll');
+  b.arcTo('knoll', GROOMED_SNOW, KNOLL_RADIUS_M, -LANDING.angleDeg * DEG);
+  b.mark('landing start');
+  b.line('landing hill', CHOPPED_SNOW, LANDING.lengthM);
+  b.mark('landing end');
+  b.arcTo('out-run transition', CHOPPED_SNOW, OUTRUN_TRANSITION_RADIUS_M, 0);
+  b.line('out-run', CHOPPED_SNOW, OUTRUN_M);
+
+  const origin = b.at('knoll');
+  const chain = b.build(materials, origin);
+  const place = (name: string, angleDeg: number): SitePoint => {
+    const [s, y] = b.at(name);
+    return { z: s - origin[0], y: y - origin[1], angleDeg };
+  };
+  const top = place('top', -INRUN.angleDeg);
+  const lip = place('lip', lipAngle / DEG);
+  const landingStart = place('landing start', -LANDING.angleDeg);
+  const landingEnd = place('landing end', -LANDING.angleDeg);
+  const knoll = place('knoll', 0);
+  return {
+    kicker,
+    chain,
+    tableHeight: 0,
+    inrunTop: top,
+    lip,
+    kickerHeight: lip.y,
+    knoll,
+    landingStart,
+    landingEnd,
+    landingArea: { fromZ: knoll.z, toZ: landingEnd.z },
+    starts: START_POSITIONS,
+    startPoint: (d) => {
+      if (d < 0 || d > INRUN.lengthM) throw new Error(`a start ${d} m down an in-run of ${INRUN.lengthM} m`);
+      const [s, y, ts, ty] = chain.pointAt(d);
+      return { z: s, y, angleDeg: atan2(ty, ts) / DEG };
+    },
+  };
+}
+
+/** A lane's terrain in a world. */
+export interface SiteInWorld extends TerrainInWorld {
+  readonly site: AerialSite;
+}
+
+/** Puts a lane's terrain into a physics world (add the skier's bodies to `contact`). */
+export function addSite(physics: PhysicsWorld, site: AerialSite): SiteInWorld {
+  return { ...addTerrain(physics, site.chain), site };
+}
+
+/**
+ * Coulomb friction of a ski (or anything that slides along its own axis) on the site's snow: the
+ * material of each contact's piece, along and across the body's `localForward` axis.
+ */
+export function skiFriction(
+  physics: PhysicsWorld,
+  terrain: TerrainInWorld,
+  body: Body,
+  localForward: Vec3 = new Vec3(0, 0, 1),
+): CoulombFriction {
+  const of: CoefficientsOf = (c, out) => {
+    const m = terrain.contact.materialOf(c) as SnowMaterial | undefined;
+    out.forward = m?.along ?? 0;
+    out.side = m?.across ?? 0;
+  };
+  const f = new CoulombFriction(physics, body, terrain.ground, 0, 0, localForward, of);
+  physics.world.addConstraint(f);
+  physics.addHook(f);
+  return f;
+}
+
+/** Coulomb friction of any other part of the body on the site's snow (clothing: the same every way). */
+export function bodyFriction(physics: PhysicsWorld, terrain: TerrainInWorld, body: Body): CoulombFriction {
+  const of: CoefficientsOf = (c, out) => {
+    const m = terrain.contact.materialOf(c) as SnowMaterial | undefined;
+    out.forward = out.side = m?.other ?? 0;
+  };
+  const f = new CoulombFriction(physics, body, terrain.ground, 0, 0, new Vec3(0, 0, 1), of);
+  physics.world.addConstraint(f);
+  physics.addHook(f);
+  return f;
+}
