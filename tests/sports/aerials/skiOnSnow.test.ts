@@ -1,0 +1,76 @@
+/**
+ * A ski on the site's snow: sliding straight down the 25 deg in-run it accelerates as
+ * g (sin - mu cos) less the drag, and sliding sideways it decelerates at its side friction, each
+ * within 1 %. The ski is a box of table A.3's ski dimensions carrying A.3's boot mass (the skier's
+ * welded shin-boot-ski body comes from the skier's own table); its drag area is the whole skier's
+ * share by mass, so it slows as the skier would.
+ */
+import { describe, expect, it } from 'vitest';
+import { buildSite } from '../../../src/sports/aerials/site';
+import { AIR_DENSITY, CHOPPED, dragArea, GROOMED } from '../../../src/sports/aerials/snow';
+import { GRAVITY } from '../../../src/sim/world';
+import { BOOT_MASS, placeOnSurface, SKI_MASS, SKI_SIZE, SKIER_MASS, slider } from './bodies';
+
+const site = buildSite('small');
+const MASS = SKI_MASS + BOOT_MASS;
+const DEG = Math.PI / 180;
+
+/** m/s: the ski's speed along a direction of the profile (heading deg) */
+const along = (v: { y: number; z: number }, headingDeg: number) =>
+  v.z * Math.cos(headingDeg * DEG) + v.y * Math.sin(headingDeg * DEG);
+
+describe('a ski sliding straight down the in-run (25 deg, groomed snow)', () => {
+  const slope = 25 * DEG;
+  const gravityPart = GRAVITY * (Math.sin(slope) - GROOMED.along * Math.cos(slope));
+
+  it.each([
+    ['without drag', 0],
+    ['with the skier-share of the standing drag area', (dragArea('standing') * MASS) / SKIER_MASS],
+  ])('accelerates as g (sin - mu cos) less drag, %s, within 1 %%', (_, cda) => {
+    const s = slider(site.chain, SKI_SIZE, MASS, cda);
+    // from 15 m/s, 10 m down: 2.5 s stay on the 65 m straight
+    placeOnSurface(s, site.startPoint(10), SKI_SIZE[1] / 2, 15);
+    const k = (0.5 * AIR_DENSITY * cda) / MASS;
+    const window = 250;
+    for (let i = 0; i < 100; i++) s.physics.step();
+    let prev = along(s.body.velocity, -25);
+    const worst: number[] = [];
+    for (let w = 0; w < 8; w++) {
+      for (let i = 0; i < window; i++) s.physics.step();
+      const v = along(s.body.velocity, -25);
+      const measured = (v - prev) / (window * s.physics.h);
+      const mid = (v + prev) / 2;
+      const expected = gravityPart - k * mid * mid;
+      worst.push(Math.abs(measured / expected - 1));
+      prev = v;
+    }
+    expect(Math.max(...worst)).toBeLessThan(0.01);
+    // the drag is large enough to matter: the two cases differ by far more than the tolerance
+    if (cda > 0) expect((k * prev * prev) / gravityPart).toBeGreaterThan(0.1);
+  });
+});
+
+describe('a ski sliding on the flat', () => {
+  it.each([
+    ['sideways on the groomed table', 'table', GROOMED.across, 90, 3],
+    ['sideways on the chopped out-run', 'out-run', CHOPPED.across, 90, 3],
+    ['along itself on the chopped out-run', 'out-run', CHOPPED.along, 0, 5],
+  ] as const)('%s decelerates at its friction, within 1 %%', (_, piece, mu, direction, speed) => {
+    const s = slider(site.chain, SKI_SIZE, MASS, 0);
+    const p = site.chain.pieces[site.chain.indexOf(piece)];
+    const z = (p.start[0] + p.end[0]) / 2;
+    placeOnSurface(s, { z, y: p.start[1], angleDeg: 0 }, SKI_SIZE[1] / 2, speed, 0, direction);
+    for (let i = 0; i < 20; i++) s.physics.step();
+    const v0 = s.body.velocity.length();
+    const steps = 200;
+    for (let i = 0; i < steps; i++) s.physics.step();
+    const v1 = s.body.velocity.length();
+    expect(v1).toBeGreaterThan(0.2);
+    const decel = (v0 - v1) / (steps * s.physics.h);
+    expect(Math.abs(decel / (mu * GRAVITY) - 1)).toBeLessThan(0.01);
+    // it slides the way it was sent: the other row holds it
+    const v = s.body.velocity;
+    const sideways = Math.abs(direction === 90 ? v.z : v.x);
+    expect(sideways).toBeLessThan(1e-3);
+  });
+});
