@@ -57,11 +57,12 @@ export const KICKER_SIZES = Object.keys(KICKERS) as KickerSize[];
 /**
  * The joints of the kicker's segments (table-G, G-F, F-E, E-D) are rounded by tangent arcs, so a ski
  * is not kicked at a corner: each arc's tangent length (from the corner to where the arc meets each
- * line) is this share of the shorter of its two segments [C]. At one half the lines meet the arcs
- * at the middles of G, F and E and half a metre from both ends of E... the arcs' radii: small
- * 22.9, 14.3, 6.7, 2.8 m; big 19.1, 12.7, 5.9, 2.6 m. The lip keeps the last 0.5 m of D straight
- * at exactly D's angle, so the take-off angle is the thesis's; the corner points stay on the lines
- * of the thesis's segments, so the lip's height and place are those of the straight reading.
+ * line) is this share of the shorter of its two segments [C]. At one half the arcs take 1 m of the
+ * table and of G, F and E at each of their ends and 0.5 m of E and D at their joint, so G and F are
+ * touched by their arcs at their middles, E keeps 0.5 m straight and D its last 0.5 m at exactly D's
+ * angle (the take-off angle stays the thesis's). Radii: small 22.9, 14.3, 6.7, 2.8 m; big 19.1,
+ * 14.3, 6.0, 2.6 m. The corners stay on the lines of the thesis's segments, so the lip's height and
+ * place are those of the straight reading.
  */
 export const KICKER_FILLET_SHARE = 0.5;
 
