@@ -32,14 +32,30 @@ export const CONTACT_RELAXATION = 3;
 const SKIP_FACTOR = 3;
 
 /**
- * A body's flat running face: its bottom (-y) face of half extents hx (across) and hz (along), hy
- * below its centre, in its own frame.
+ * A body's flat running face (a ski's base): a rectangle in the body's own frame, its centre on
+ * the face, `along` its long axis and `up` its outward normal reversed (into the body), both unit
+ * and perpendicular; across = up x along.
  */
 export interface RunningFace {
-  readonly hx: number;
-  readonly hy: number;
-  readonly hz: number;
+  readonly centre: Vec3;
+  readonly along: Vec3;
+  readonly up: Vec3;
+  /** m */
+  readonly halfWidth: number;
+  readonly halfLength: number;
 }
+
+/** The running face of a box of half extents (m) centred on its body: its bottom (-y) face, along z. */
+export const boxBottom = (hx: number, hy: number, hz: number): RunningFace => ({
+  centre: new Vec3(0, -hy, 0),
+  along: new Vec3(0, 0, 1),
+  up: new Vec3(0, 1, 0),
+  halfWidth: hx,
+  halfLength: hz,
+});
+
+/** m: a crest edge more than this far inside a running face is not the face's (it is the body's side) */
+const FACE_DEPTH = 0.1;
 
 interface Tracked {
   readonly body: Body;
@@ -82,6 +98,11 @@ export class TerrainContact implements ContactSource {
     }
   }
 
+  /** Tracks a runner: points along its running face's two long edges, `count` stations. */
+  addRunner(body: Body, face: RunningFace, count = 13): void {
+    this.addBody(body, runnerPoints(face, count), face);
+  }
+
   /**
    * Tracks a body's contact points (its own frame, m) and, for a runner, its running face: the
    * points alone would let a crest's edge (a lip) sink into the face between two of them, and then
@@ -89,6 +110,9 @@ export class TerrainContact implements ContactSource {
    * tail to tip (runnerPoints).
    */
   addBody(body: Body, points: readonly Vec3[], face: RunningFace | null = null): void {
+    for (const v of face ? [face.along, face.up] : []) {
+      if (Math.abs(v.length() - 1) > 1e-9) throw new Error('a running face needs unit axes');
+    }
     const reach = Math.max(0, ...points.map((p) => p.length()));
     if (face && points.length % 2 !== 0) throw new Error('a runner has its points in pairs (runnerPoints)');
     const hits = new Float64Array(points.length * HIT);
@@ -176,20 +200,24 @@ export class TerrainContact implements ContactSource {
     const c = body.position;
     const q = body.quaternion;
     const local = this.local;
+    const across = this.across;
     for (let k = 0; k < crests.length; k++) {
       const [cs, cy] = crests[k];
-      if (Math.abs(cs - c.z) > face.hz + face.hy + 0.1) continue;
-      // the edge's point under the body's centre, in the body's frame
+      if (Math.abs(cs - c.z) > face.halfLength + face.centre.length() + FACE_DEPTH) continue;
+      // the edge's point level with the body's centre across, from the face's centre, in the body's frame
       this.world.set(0, cy - c.y, cs - c.z);
       q.conjugate(this.inverse).vmult(this.world, local);
-      const depth = local.y + face.hy;
-      if (depth <= 0 || local.y > 0 || Math.abs(local.z) > face.hz) continue;
-      q.vmult(this.up.set(0, 1, 0), this.up);
-      q.vmult(this.across.set(1, 0, 0), this.across);
+      local.vsub(face.centre, local);
+      const depth = local.dot(face.up);
+      if (depth <= 0 || depth > FACE_DEPTH || Math.abs(local.dot(face.along)) > face.halfLength) continue;
+      q.vmult(face.up, this.up);
+      face.up.cross(face.along, across);
       const piece = this.chain.pieceAt(cs);
-      for (const side of [-face.hx, face.hx]) {
-        // where the edge (along world x) meets the face's long side: x from the body's across axis
-        const x = c.x + side * this.across.x;
+      for (const side of [-face.halfWidth, face.halfWidth]) {
+        // where the edge (along world x) meets the face's long side
+        this.world.copy(face.centre).addScaledVector(side, across, this.world);
+        q.vmult(this.world, this.world);
+        const x = c.x + this.world.x;
         const eq = this.take(body, piece, h);
         eq.ni.copy(this.up);
         eq.ri.set(x, cy, cs);
@@ -250,16 +278,19 @@ export function boxCorners(hx: number, hy: number, hz: number): Vec3[] {
 }
 
 /**
- * Points along the two long bottom edges of a runner (a ski, a sled's runner) and across its ends:
- * `count` points per edge from tail to tip, at height -hy, in its own frame (x across, z along).
- * Spaced at most length / (count - 1) apart, so a flat runner on a crest of radius R sinks between
- * two points by at most spacing^2 / (8 R) (1.4 mm at 0.24 m on a 5 m crest).
+ * Points along the two long edges of a running face, `count` stations from tail to tip, a pair
+ * across at each (the order TerrainContact.addBody expects of a runner), in the body's frame.
+ * Spaced length / (count - 1) apart, so a flat runner on a crest of radius R sinks between two
+ * stations by at most spacing^2 / (8 R) (0.4 mm at 0.125 m on the 5 m knoll).
  */
-export function runnerPoints(hx: number, hy: number, hz: number, count: number): Vec3[] {
+export function runnerPoints(face: RunningFace, count: number): Vec3[] {
+  const across = face.up.cross(face.along);
   const out: Vec3[] = [];
   for (let i = 0; i < count; i++) {
-    const z = -hz + (2 * hz * i) / (count - 1);
-    out.push(new Vec3(-hx, -hy, z), new Vec3(hx, -hy, z));
+    const a = -face.halfLength + (2 * face.halfLength * i) / (count - 1);
+    const station = face.centre.clone().addScaledVector(a, face.along, new Vec3());
+    for (const side of [-face.halfWidth, face.halfWidth])
+      out.push(station.clone().addScaledVector(side, across, new Vec3()));
   }
   return out;
 }

@@ -5,7 +5,7 @@
  * friction and drag as the skier will.
  */
 import { Body, Quaternion, Vec3 } from 'cannon-es';
-import { addTerrain, runnerPoints, type TerrainInWorld } from '../../../src/sim/contact';
+import { addTerrain, boxBottom, type TerrainInWorld } from '../../../src/sim/contact';
 import type { TerrainChain } from '../../../src/sim/chain';
 import { AirDrag } from '../../../src/sim/drag';
 import type { CoulombFriction } from '../../../src/sim/friction';
@@ -70,7 +70,7 @@ export function slider(
   body.invInertia.set(1 / body.inertia.x, 1 / body.inertia.y, 1 / body.inertia.z);
   body.updateInertiaWorld(true);
   physics.addBody(body);
-  terrain.contact.addBody(body, runnerPoints(x / 2, y / 2, z / 2, 13), { hx: x / 2, hy: y / 2, hz: z / 2 });
+  terrain.contact.addRunner(body, boxBottom(x / 2, y / 2, z / 2));
   const friction = skiFriction(physics, terrain, body);
   const drag = new AirDrag([body], AIR_DENSITY, dragArea);
   physics.addHook(drag);

@@ -3,10 +3,15 @@
  * g (sin - mu cos) less the drag, and sliding sideways it decelerates at its side friction, each
  * within 1 %. The ski is a box of table A.3's ski dimensions carrying A.3's boot mass (the skier's
  * welded shin-boot-ski body comes from the skier's own table); its drag area is the whole skier's
- * share by mass, so it slows as the skier would.
+ * share by mass, so it slows as the skier would. A ski welded into a body whose frame is not the
+ * ski's slides the same, and any other part of the body slides at its clothing's friction.
  */
 import { describe, expect, it } from 'vitest';
-import { buildSite } from '../../../src/sports/aerials/site';
+import { Body, Quaternion, Vec3 } from 'cannon-es';
+import { addTerrain, boxCorners } from '../../../src/sim/contact';
+import { PhysicsWorld } from '../../../src/sim/world';
+import { LANDING } from '../../../src/sports/aerials/data/site';
+import { bodyFriction, buildSite, skiFriction } from '../../../src/sports/aerials/site';
 import { AIR_DENSITY, CHOPPED, dragArea, GROOMED } from '../../../src/sports/aerials/snow';
 import { GRAVITY } from '../../../src/sim/world';
 import { BOOT_MASS, placeOnSurface, SKI_MASS, SKI_SIZE, SKIER_MASS, slider } from './bodies';
@@ -24,9 +29,12 @@ describe('a ski sliding straight down the in-run (25 deg, groomed snow)', () => 
   const gravityPart = GRAVITY * (Math.sin(slope) - GROOMED.along * Math.cos(slope));
 
   it.each([
-    ['without drag', 0],
-    ['with the skier-share of the standing drag area', (dragArea('standing') * MASS) / SKIER_MASS],
-  ])('accelerates as g (sin - mu cos) less drag, %s, within 1 %%', (_, cda) => {
+    { name: 'without drag', cda: 0 },
+    {
+      name: 'with the skier-share of the standing drag area',
+      cda: (dragArea('standing') * MASS) / SKIER_MASS,
+    },
+  ])('accelerates as g (sin - mu cos) less drag, $name, within 1 %', ({ cda }) => {
     const s = slider(site.chain, SKI_SIZE, MASS, cda);
     // from 15 m/s, 10 m down: 2.5 s stay on the 65 m straight
     placeOnSurface(s, site.startPoint(10), SKI_SIZE[1] / 2, 15);
@@ -72,5 +80,72 @@ describe('a ski sliding on the flat', () => {
     const v = s.body.velocity;
     const sideways = Math.abs(direction === 90 ? v.z : v.x);
     expect(sideways).toBeLessThan(1e-3);
+  });
+});
+
+describe('bodies whose frame is not the ski', () => {
+  it('a ski welded into a body whose frame is turned (a rotated principal frame) slides as the ski', () => {
+    // the body's frame is the ski's turned 30 deg about x: the face and forward axis say where the ski is
+    const turn = new Quaternion().setFromAxisAngle(new Vec3(1, 0, 0), 30 * DEG);
+    const physics = new PhysicsWorld();
+    const terrain = addTerrain(physics, site.chain);
+    const body = new Body({ mass: MASS, type: Body.DYNAMIC });
+    body.linearDamping = body.angularDamping = 0;
+    body.inertia.set(0.8, 0.8, 0.05);
+    body.invInertia.set(1 / 0.8, 1 / 0.8, 1 / 0.05);
+    body.updateInertiaWorld(true);
+    physics.addBody(body);
+    const inv = turn.conjugate();
+    const face = {
+      centre: inv.vmult(new Vec3(0, -SKI_SIZE[1] / 2, 0.05)),
+      along: inv.vmult(new Vec3(0, 0, 1)),
+      up: inv.vmult(new Vec3(0, 1, 0)),
+      halfWidth: SKI_SIZE[0] / 2,
+      halfLength: SKI_SIZE[2] / 2,
+    };
+    terrain.contact.addRunner(body, face);
+    skiFriction(physics, terrain, body, face.along);
+    // the ski's own pose on the in-run, expressed in the body's turned frame
+    const at = site.startPoint(10);
+    const ski = new Quaternion().setFromAxisAngle(new Vec3(1, 0, 0), 25 * DEG);
+    body.quaternion.copy(ski.mult(turn));
+    const n = new Vec3(0, Math.cos(25 * DEG), Math.sin(25 * DEG));
+    const centre = body.quaternion.vmult(face.centre);
+    body.position.set(0, at.y, at.z).addScaledVector(0.0002, n, body.position).vsub(centre, body.position);
+    for (let i = 0; i < 100; i++) physics.step();
+    const v0 = along(body.velocity, -25);
+    for (let i = 0; i < 1000; i++) physics.step();
+    const a = (along(body.velocity, -25) - v0) / (1000 * physics.h);
+    const slope = 25 * DEG;
+    expect(Math.abs(a / (GRAVITY * (Math.sin(slope) - GROOMED.along * Math.cos(slope))) - 1)).toBeLessThan(
+      0.01,
+    );
+  });
+
+  it('a box of clothing on the landing hill slides at its friction, g (sin - mu cos), within 1 %', () => {
+    const physics = new PhysicsWorld();
+    const terrain = addTerrain(physics, site.chain);
+    const body = new Body({ mass: 30, type: Body.DYNAMIC });
+    body.linearDamping = body.angularDamping = 0;
+    body.inertia.set(0.6, 0.3, 0.6);
+    body.invInertia.set(1 / 0.6, 1 / 0.3, 1 / 0.6);
+    body.updateInertiaWorld(true);
+    physics.addBody(body);
+    terrain.contact.addBody(body, boxCorners(0.2, 0.15, 0.3));
+    bodyFriction(physics, terrain, body);
+    const hill = site.chain.pieces[site.chain.indexOf('landing hill')];
+    const [z, y] = site.chain.pointAt(hill.from + 5);
+    const slope = LANDING.angleDeg * DEG;
+    body.quaternion.setFromAxisAngle(new Vec3(1, 0, 0), slope);
+    body.position
+      .set(0, y, z)
+      .addScaledVector(0.1502, new Vec3(0, Math.cos(slope), Math.sin(slope)), body.position);
+    for (let i = 0; i < 100; i++) physics.step();
+    const v0 = along(body.velocity, -LANDING.angleDeg);
+    for (let i = 0; i < 1000; i++) physics.step();
+    const a = (along(body.velocity, -LANDING.angleDeg) - v0) / (1000 * physics.h);
+    expect(Math.abs(a / (GRAVITY * (Math.sin(slope) - CHOPPED.other * Math.cos(slope))) - 1)).toBeLessThan(
+      0.01,
+    );
   });
 });
