@@ -8,6 +8,16 @@
  * World frame: downhill is +z (the skier faces +z, as every character is built), y up, x across
  * (the site is the same at every x). The origin is the knoll's start at the table's height
  * (aerials_site.json's frame): the table top is y = 0, the lip 4 m uphill of the origin.
+ *
+ * A limit of the thesis's kicker for a rigid ski, measured with the 95.2 kg test sled on a 1.5 m
+ * runner (tests/sports/aerials/takeoffSpeed.test.ts): the kicker turns 20 deg in its last metre
+ * (E to D, a 2.8 m / 2.6 m arc) and keeps only 0.5 m straight at D's angle, less than a ski's
+ * length. A rigid runner cannot follow that: it lifts off the kicker 1 to 6 times for a few
+ * hundredths of a second and, as it passes the lip, comes down on the lip's edge with a peak normal
+ * force of 37-81 kN over about 5 ms (40-85 body weights: an inelastic impact the contact reports
+ * honestly, not a numerical spike). It still leaves along the lip (within 1 deg of 50 / 55 deg) at
+ * the speeds of its class. A skier carries this through compliant knees and hips, and a real ski
+ * flexes; the skier's integration should measure it on the welded ski body.
  */
 import { Vec3, type Body } from 'cannon-es';
 import { ChainBuilder, type TerrainChain } from '../../sim/chain';
