@@ -6,7 +6,10 @@
  * contact points in its own frame (the corners of its box, or points along the running surface of
  * a ski); every step each point below the surface becomes a ContactEquation against the terrain's
  * static body, with the normal and depth of the surface's closest point. On a chain whose pieces
- * meet tangentially both are continuous, so a body sliding over a joint feels nothing there.
+ * meet tangentially both are continuous, so a body sliding over a joint feels nothing there. A
+ * runner (a ski) keeps only its contact patch's two ends and its deepest station, so its load sits
+ * on about as many contacts on a line as across a curve, and it also meets the chain's crest edges
+ * (a lip) with its whole running face, not only at its points.
  *
  * The equations are cannon's own class with the world's contact stiffness, appended to
  * world.contacts after the narrowphase (worldStep.ts ContactSource): the solver, the Coulomb
