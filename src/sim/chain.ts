@@ -109,6 +109,17 @@ export class TerrainChain {
     return piece.curvature > 0 ? piece.centre[1] - root : piece.centre[1] + root;
   }
 
+  /** The surface's outward unit normal over s, [n_s, n_y] (beyond the ends, the end pieces'). */
+  normalAt(s: number): [number, number] {
+    const piece = this.pieces[this.pieceAt(s)];
+    if (piece.curvature === 0) return [-piece.startTangent[1], piece.startTangent[0]];
+    const r = 1 / Math.abs(piece.curvature);
+    const ds = (s - piece.centre[0]) / r;
+    const dy = Math.sqrt(Math.max(0, 1 - ds * ds));
+    // a valley's surface faces its centre (above it), a crest's away from it (below it)
+    return piece.curvature > 0 ? [-ds, dy] : [ds, dy];
+  }
+
   /**
    * The point of the surface nearest (s, y) among the pieces within `reach` (m) of s horizontally,
    * written into `out`; false when no piece is that near.

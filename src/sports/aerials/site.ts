@@ -102,6 +102,8 @@ export interface AerialSite {
    */
   readonly landingArea: { readonly fromZ: number; readonly toZ: number };
   readonly starts: readonly StartPosition[];
+  /** The snow's upward unit normal over world z (x across is 0): a landing is judged against it. */
+  readonly normalAt: (z: number) => { readonly x: number; readonly y: number; readonly z: number };
   /** The point `distanceDownM` down the in-run from its top, along the surface. */
   readonly startPoint: (distanceDownM: number) => SitePoint;
 }
@@ -179,6 +181,10 @@ export function buildSite(
     landingEnd,
     landingArea: { fromZ: knoll.z, toZ: landingEnd.z },
     starts: START_POSITIONS,
+    normalAt: (z) => {
+      const [ns, ny] = chain.normalAt(z);
+      return { x: 0, y: ny, z: ns };
+    },
     startPoint: (d) => {
       if (d < 0 || d > INRUN.lengthM) throw new Error(`a start ${d} m down an in-run of ${INRUN.lengthM} m`);
       const [s, y, ts, ty] = chain.pointAt(d);

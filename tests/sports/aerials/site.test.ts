@@ -89,6 +89,13 @@ describe.each(KICKER_SIZES)('the %s lane', (kicker) => {
       expect(hit.ns).toBeCloseTo(-ty, 9);
       expect(hit.ny).toBeCloseTo(ts, 9);
       expect(site.chain.heightAt(s)).toBeCloseTo(y, 9);
+      const n = site.normalAt(s);
+      expect(n.x).toBe(0);
+      expect(n.z).toBeCloseTo(-ty, 9);
+      expect(n.y).toBeCloseTo(ts, 9);
     }
+    // the landing hill's normal leans 37 deg downhill
+    const n = site.normalAt((site.landingStart.z + site.landingEnd.z) / 2);
+    expect(Math.atan2(n.z, n.y) / DEG).toBeCloseTo(LANDING.angleDeg, 10);
   });
 });
