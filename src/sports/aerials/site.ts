@@ -80,6 +80,17 @@ export const START_POSITIONS: readonly StartPosition[] = [
   { name: 'triple', distanceDownM: 0, speedKmh: [57.9, 70] },
 ];
 
+/**
+ * m down the in-run from its top for the start action's position parameter x in [0, 1] (thesis
+ * Table B.2 "start position"): 0 is the single's start, 1 the top (the triple's), linear between,
+ * so x = 0.31 is the double's (27 m down).
+ */
+export function startDistance(x: number): number {
+  if (!(x >= 0 && x <= 1)) throw new Error(`a start position of ${x}, not in [0, 1]`);
+  const lowest = START_POSITIONS[0].distanceDownM;
+  return (1 - x) * lowest;
+}
+
 export interface AerialSite {
   readonly kicker: KickerSize;
   /** the profile: s along world z, y world y; materials are SnowMaterials */

@@ -4,7 +4,7 @@
  * of each piece, and the named places the analysis reads.
  */
 import { describe, expect, it } from 'vitest';
-import { buildSite, SITE_MATERIALS, START_POSITIONS } from '../../../src/sports/aerials/site';
+import { buildSite, SITE_MATERIALS, START_POSITIONS, startDistance } from '../../../src/sports/aerials/site';
 import { INRUN, KICKER_SIZES, KICKERS, LANDING } from '../../../src/sports/aerials/data/site';
 import { CHOPPED, GROOMED } from '../../../src/sports/aerials/snow';
 
@@ -74,6 +74,11 @@ describe.each(KICKER_SIZES)('the %s lane', (kicker) => {
       expect(site.chain.heightAt(p.z)).toBeCloseTo(p.y, 10);
     }
     expect(() => site.startPoint(INRUN.lengthM + 1)).toThrow();
+    // the start action's x: 0 the single's start, 1 the top
+    expect(startDistance(0)).toBe(START_POSITIONS[0].distanceDownM);
+    expect(startDistance(1)).toBe(0);
+    expect(startDistance(1 - 27 / 39)).toBeCloseTo(27, 10);
+    expect(() => startDistance(1.5)).toThrow();
   });
 
   it('finds the surface under a point and its outward normal, also on arcs', () => {
