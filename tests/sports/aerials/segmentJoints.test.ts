@@ -82,3 +82,19 @@ describe('a ski crossing the joints in-run -> transition -> table', () => {
     expect(c.spurious).toBeGreaterThan(1);
   });
 });
+
+describe('the terrain contact', () => {
+  it('replays bit for bit: the same start gives the same state after the crossing', () => {
+    const run = () => {
+      const s = slider(site.chain, SKI_SIZE, MASS, 0.02);
+      placeOnSurface(s, site.startPoint(55), SKI_SIZE[1] / 2, SPEED, 3, 2);
+      for (let i = 0; i < 1500; i++) s.physics.step();
+      const { position: p, velocity: v, quaternion: q } = s.body;
+      return [p.x, p.y, p.z, v.x, v.y, v.z, q.x, q.y, q.z, q.w, s.normalForce()];
+    };
+    const a = run();
+    expect(run()).toEqual(a);
+    // and it moved through the joints meanwhile
+    expect(a[2]).toBeGreaterThan(site.chain.pieces[site.chain.indexOf('transition')].start[0]);
+  });
+});
