@@ -16,8 +16,13 @@
  * hundredths of a second and, as it passes the lip, comes down on the lip's edge with a peak normal
  * force of 37-81 kN over about 5 ms (40-85 body weights: an inelastic impact the contact reports
  * honestly, not a numerical spike). It still leaves along the lip (within 1 deg of 50 / 55 deg) at
- * the speeds of its class. A skier carries this through compliant knees and hips, and a real ski
- * flexes; the skier's integration should measure it on the welded ski body.
+ * the speeds of its class. A lone ski (A.3's ski with its boot, 4.1 kg) sent onto the kicker at
+ * 39-63 km/h lifts off 2-20 times and peaks at 52-103 times its weight. Rounding the joints with
+ * curvature-continuous turns (clothoid pairs, same tangent points and lip) instead of arcs was
+ * tried and made it no better (peaks 64-161 times: the curvature's peak doubles): it is the ski
+ * bridging 20 deg of turn in a metre, not a jump in curvature. A skier carries this through
+ * compliant knees and hips, and a real ski flexes; the skier's integration should measure it on
+ * the welded ski body.
  */
 import { Vec3, type Body } from 'cannon-es';
 import { ChainBuilder, type TerrainChain } from '../../sim/chain';
