@@ -58,6 +58,23 @@ describe('a ski sliding straight down the in-run (25 deg, groomed snow)', () => 
   });
 });
 
+describe("each piece's own snow", () => {
+  it('down the landing hill (37 deg, chopped snow) the same ski glides at 0.05, not the in-run 0.03', () => {
+    const s = slider(site.chain, SKI_SIZE, MASS, 0);
+    const hill = site.chain.pieces[site.chain.indexOf('landing hill')];
+    const [z, y] = site.chain.pointAt(hill.from + 3);
+    placeOnSurface(s, { z, y, angleDeg: -LANDING.angleDeg }, SKI_SIZE[1] / 2, 5);
+    for (let i = 0; i < 100; i++) s.physics.step();
+    const v0 = along(s.body.velocity, -LANDING.angleDeg);
+    for (let i = 0; i < 1000; i++) s.physics.step();
+    const a = (along(s.body.velocity, -LANDING.angleDeg) - v0) / (1000 * s.physics.h);
+    const slope = LANDING.angleDeg * DEG;
+    const on = (mu: number) => GRAVITY * (Math.sin(slope) - mu * Math.cos(slope));
+    expect(Math.abs(a / on(CHOPPED.along) - 1)).toBeLessThan(0.01);
+    expect(Math.abs(a / on(GROOMED.along) - 1)).toBeGreaterThan(0.02);
+  });
+});
+
 describe('a ski sliding on the flat', () => {
   it.each([
     ['sideways on the groomed table', 'table', GROOMED.across, 90, 3],
