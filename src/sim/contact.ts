@@ -80,8 +80,9 @@ export class TerrainContact implements ContactSource {
   private used = 0;
   /** each pool entry's index in the pool */
   private readonly slot = new Map<ContactEquation, number>();
-  /** per pool entry: the chain piece its contact is on */
+  /** per pool entry: the chain piece its contact is on, and the entry (addBody's answer) it is of */
   private pieceOfEquation = new Int32Array(64);
+  private entryOfEquation = new Int32Array(64);
   private readonly hit: SurfaceHit = { piece: 0, s: 0, y: 0, ns: 0, ny: 1, distance: 0 };
   private readonly world = new Vec3();
   private readonly local = new Vec3();
@@ -102,17 +103,19 @@ export class TerrainContact implements ContactSource {
   }
 
   /** Tracks a runner: points along its running face's two long edges, `count` stations. */
-  addRunner(body: Body, face: RunningFace, count = 13): void {
-    this.addBody(body, runnerPoints(face, count), face);
+  addRunner(body: Body, face: RunningFace, count = 13): number {
+    return this.addBody(body, runnerPoints(face, count), face);
   }
 
   /**
    * Tracks a body's contact points (its own frame, m) and, for a runner, its running face: the
    * points alone would let a crest's edge (a lip) sink into the face between two of them, and then
    * throw the body off when a point reached it. A runner's points come in pairs across it, from
-   * tail to tip (runnerPoints).
+   * tail to tip (runnerPoints). A body may be tracked more than once (a ski's face and its leg's
+   * corners); the answer names this entry, which `entryOf` gives back for each of its contacts
+   * (a skier's ski on the snow, or the leg itself touching it).
    */
-  addBody(body: Body, points: readonly Vec3[], face: RunningFace | null = null): void {
+  addBody(body: Body, points: readonly Vec3[], face: RunningFace | null = null): number {
     for (const v of face ? [face.along, face.up] : []) {
       if (Math.abs(v.length() - 1) > 1e-9) throw new Error('a running face needs unit axes');
     }
@@ -120,6 +123,13 @@ export class TerrainContact implements ContactSource {
     if (face && points.length % 2 !== 0) throw new Error('a runner has its points in pairs (runnerPoints)');
     const hits = new Float64Array(points.length * HIT);
     this.tracked.push({ body, points: points.map((p) => p.clone()), face, reach, hits });
+    return this.tracked.length - 1;
+  }
+
+  /** The entry (addBody's answer) a contact of this step belongs to (-1: not one of this source's). */
+  entryOf(contact: ContactEquation): number {
+    const i = this.slot.get(contact);
+    return i !== undefined && i < this.used ? this.entryOfEquation[i] : -1;
   }
 
   /** The chain piece a contact of this step is on (-1: not one of this source's). */
@@ -144,7 +154,7 @@ export class TerrainContact implements ContactSource {
       const { body, points, reach, face, hits } = t;
       const c = body.position;
       if (c.y - chain.heightAt(c.z) > SKIP_FACTOR * reach) continue;
-      if (face) this.crestsOnFace(body, face, out, h);
+      if (face) this.crestsOnFace(b, body, face, out, h);
       let first = -1;
       let last = -1;
       let deepest = -1;
@@ -184,7 +194,7 @@ export class TerrainContact implements ContactSource {
         // catching a ski that leaves a transition's arc for the table)
         const station = face ? k >> 1 : k;
         if (face && station !== first && station !== last && station !== deepest) continue;
-        const eq = this.take(body, hits[o + 1], h);
+        const eq = this.take(b, body, hits[o + 1], h);
         eq.ni.set(0, hits[o + 5], hits[o + 4]);
         eq.ri.set(hits[o + 6], hits[o + 3], hits[o + 2]);
         eq.rj.set(hits[o + 6] - c.x, hits[o + 7] - c.y, hits[o + 8] - c.z);
@@ -198,7 +208,13 @@ export class TerrainContact implements ContactSource {
    * face: two contacts, where the edge crosses the face's long sides, pushing along the face's
    * normal by the edge's height above the face.
    */
-  private crestsOnFace(body: Body, face: RunningFace, out: ContactEquation[], h: number): void {
+  private crestsOnFace(
+    entry: number,
+    body: Body,
+    face: RunningFace,
+    out: ContactEquation[],
+    h: number,
+  ): void {
     const crests = this.chain.crests;
     const c = body.position;
     const q = body.quaternion;
@@ -221,7 +237,7 @@ export class TerrainContact implements ContactSource {
         this.world.copy(face.centre).addScaledVector(side, across, this.world);
         q.vmult(this.world, this.world);
         const x = c.x + this.world.x;
-        const eq = this.take(body, piece, h);
+        const eq = this.take(entry, body, piece, h);
         eq.ni.copy(this.up);
         eq.ri.set(x, cy, cs);
         eq.rj.set(x - c.x, cy - c.y, cs - c.z).addScaledVector(-depth, this.up, eq.rj);
@@ -230,7 +246,7 @@ export class TerrainContact implements ContactSource {
     }
   }
 
-  private take(body: Body, piece: number, h: number): ContactEquation {
+  private take(entry: number, body: Body, piece: number, h: number): ContactEquation {
     if (this.used === this.pool.length) {
       const made = new ContactEquation(this.ground, body);
       this.slot.set(made, this.pool.length);
@@ -239,6 +255,9 @@ export class TerrainContact implements ContactSource {
         const grown = new Int32Array(this.pieceOfEquation.length * 2);
         grown.set(this.pieceOfEquation);
         this.pieceOfEquation = grown;
+        const entries = new Int32Array(grown.length);
+        entries.set(this.entryOfEquation);
+        this.entryOfEquation = entries;
       }
     }
     const i = this.used++;
@@ -249,6 +268,7 @@ export class TerrainContact implements ContactSource {
     eq.restitution = 0;
     eq.setSpookParams(CONTACT_STIFFNESS, CONTACT_RELAXATION, h);
     this.pieceOfEquation[i] = piece;
+    this.entryOfEquation[i] = entry;
     return eq;
   }
 }

@@ -8,7 +8,9 @@
  * corner where the curve was (in-run straight onto the table) shows what a bump measures.
  */
 import { describe, expect, it } from 'vitest';
+import { ContactEquation } from 'cannon-es';
 import { ChainBuilder, type TerrainChain } from '../../../src/sim/chain';
+import { boxCorners } from '../../../src/sim/contact';
 import { buildSite, SITE_MATERIALS } from '../../../src/sports/aerials/site';
 import { GRAVITY } from '../../../src/sim/world';
 import { BOOT_MASS, placeOnSurface, SKI_MASS, SKI_SIZE, slider } from './bodies';
@@ -84,6 +86,18 @@ describe('a ski crossing the joints in-run -> transition -> table', () => {
 });
 
 describe('the terrain contact', () => {
+  it("tells each contact's entry: a body tracked as a runner and by its box's corners", () => {
+    const s = slider(site.chain, SKI_SIZE, MASS, 0);
+    const [x, y, z] = SKI_SIZE;
+    const corners = s.terrain.contact.addBody(s.body, boxCorners(x / 2, y / 2, z / 2));
+    expect(corners).toBe(1);
+    placeOnSurface(s, site.startPoint(20), SKI_SIZE[1] / 2, 5);
+    for (let i = 0; i < 20; i++) s.physics.step();
+    const entries = s.physics.world.contacts.map((c) => s.terrain.contact.entryOf(c));
+    expect(new Set(entries)).toEqual(new Set([0, 1]));
+    expect(s.terrain.contact.entryOf(new ContactEquation(s.body, s.body))).toBe(-1);
+  });
+
   it('replays bit for bit: the same start gives the same state after the crossing', () => {
     const run = () => {
       const s = slider(site.chain, SKI_SIZE, MASS, 0.02);
