@@ -85,19 +85,13 @@ export const DIVING: SportDefinition<DivingEnvironment, DivingActionId> = {
     // dives whose motion does not yet make its number with takeoffs from the feet: made for earlier
     // takeoffs, not yet re-authored for the present ones (issue 9); each re-authored leaves the list
     pending: [
-      '101C',
       '103B',
       '105B',
       '107C',
-      '201B',
-      '203B',
-      '205C',
       '303B',
       '303C',
       '305C',
-      '401A',
       '403B',
-      '403C',
       '405B',
       '405C',
       '407C',
