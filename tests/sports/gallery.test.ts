@@ -29,7 +29,21 @@ import { DIVING } from '../../src/sports/diving';
  * the water; issue 9). Each that is re-authored to meet them removes itself from this list (the
  * test below fails until it is taken out).
  */
-const MET = ['101A', '101B', '101C', '103C', '201A', '201B', '201C', '203B', '301B', '401A', '401B', '401C', '403C'];
+const MET = [
+  '101A',
+  '101B',
+  '101C',
+  '103C',
+  '201A',
+  '201B',
+  '201C',
+  '203B',
+  '301B',
+  '401A',
+  '401B',
+  '401C',
+  '403C',
+];
 const NOT_YET_MET: readonly string[] = THESIS_DIVES.filter((code) => !MET.includes(code));
 /**
  * Gallery dives whose motion does not yet make its number at all with takeoffs from the feet
