@@ -101,9 +101,9 @@ export function parseJumpCode(text: string): JumpCode | null {
 
 /** "back lay-tuck-lay (triple)", "front tuck (single)" */
 export function jumpName(code: JumpCode): string {
-  const words = code.somersaults.map((t, i) =>
-    t === 'L' && code.somersaults.length === 1 ? 'layout' : i === 0 || t !== 'L' ? TOKEN_WORDS[t] : 'lay',
-  );
+  // a single layout is a "layout"; in a combination it is a "lay" (lay-tuck-lay)
+  const single = code.somersaults.length === 1;
+  const words = code.somersaults.map((t) => (t === 'L' && single ? 'layout' : TOKEN_WORDS[t]));
   const count = COUNT_WORDS[code.somersaults.length] ?? `${code.somersaults.length} somersaults`;
   return `${DIRECTION_WORDS[code.direction]} ${words.join('-')} (${count})`;
 }
