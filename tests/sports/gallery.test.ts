@@ -24,10 +24,10 @@ import { MAX_ENTRY_ANGLE, MAX_ENTRY_RMS, MIN_RISE } from '../../src/analysis/gal
 import { DIVING } from '../../src/sports/diving';
 
 /**
- * Gallery dives that do not yet meet the gallery's targets (src/analysis/galleryTargets.ts: a
- * takeoff from the feet, a rise of at least 0.3 m, at most 10° at first contact and 10° RMS through
- * the water; issue 9). Each that is re-authored to meet them removes itself from this list (the
- * test below fails until it is taken out).
+ * Gallery dives that meet the gallery's targets (src/analysis/galleryTargets.ts: a takeoff from
+ * the feet, a rise of at least 0.3 m, at most 10° at first contact and 10° RMS through the water;
+ * issue 9). Each dive re-authored to meet them joins this list (the test below fails until it is
+ * added), and none may leave it.
  */
 const MET = [
   '101A',
