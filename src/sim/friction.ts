@@ -6,9 +6,31 @@
  * contact plane) and sideways, each with its own coefficient. On a surface whose material changes
  * from place to place (a terrain chain, contact.ts) `coefficientsOf` gives each contact's pair of
  * coefficients, and the rows take their mean over the body's contacts.
+ *
+ * Torsion (opt-in: `torsion`). Two rows at the mean point resist sliding but not turning about the
+ * contact normal: a long body (a ski) on a slope yaws freely, and a skier sliding down it turned
+ * and fell within about 2.4 s. A third row acts on the relative angular velocity about the normal
+ * n, bounded by the Coulomb torque of the contact patch spinning about its centre. For a patch of
+ * length 2a along the body's forward axis, narrow across it, with its load N spread evenly, a turn
+ * at rate w slides a point at distance x across the body at w |x|, and the side friction there
+ * resists with mu_side (N / 2a) dx; the torque is
+ *   T = integral_{-a}^{a} mu_side (N / 2a) |x| dx = mu_side N a / 2,
+ * so the row's impulse is bounded by mu_side N (a / 2) h. The patch's half length a is read each
+ * step from the contacts themselves: half the spread of the contact points along the forward axis
+ * (a ski lying flat on a line spans its whole base; one straddling a crest only its few touching
+ * stations; one point alone: no torque, a point cannot resist a spin). The row is exact Coulomb for
+ * a pure spin about the patch's centre and a bound otherwise; the stiction it gives a ski that is
+ * not turning is what a real ski's edges give. Deterministic: the same reads of the same contacts.
  */
 import { Body, Constraint, FrictionEquation, Vec3, type ContactEquation } from 'cannon-es';
+import { AngularRow } from './rows';
 import type { PhysicsWorld, StepHook } from './world';
+
+/** Options of a friction beyond its two sliding rows. */
+export interface FrictionOptions {
+  /** add the torsional row about the contact normal (see the header) */
+  readonly torsion?: boolean;
+}
 
 /** A contact's friction coefficients along the body's forward axis and across it, written into `out`. */
 export type CoefficientsOf = (contact: ContactEquation, out: { forward: number; side: number }) => void;
@@ -24,6 +46,10 @@ export class CoulombFriction extends Constraint implements StepHook {
   private readonly normal = new Vec3();
   private readonly axis = new Vec3();
   private readonly pair = { forward: 0, side: 0 };
+  /** the torsional row (null: none, the two sliding rows alone) */
+  private readonly twist: AngularRow | null;
+  /** N m: the torsional row's bound in the last update (its Coulomb torque), for tests and logs */
+  torsionLimit = 0;
 
   constructor(
     private readonly physics: PhysicsWorld,
@@ -36,12 +62,19 @@ export class CoulombFriction extends Constraint implements StepHook {
     private readonly localForward: Vec3 = new Vec3(0, 0, 1),
     /** per-contact coefficients (they replace muForward and muSide); null: those two everywhere */
     private readonly coefficientsOf: CoefficientsOf | null = null,
+    options: FrictionOptions = {},
   ) {
     super(ground, body, { collideConnected: true, wakeUpBodies: false });
     this.forward = new FrictionEquation(ground, body, 0);
     this.side = new FrictionEquation(ground, body, 0);
     for (const eq of [this.forward, this.side]) eq.setSpookParams(1e7, 3, physics.h);
     this.equations.push(this.forward, this.side);
+    if (options.torsion) {
+      // the same SPOOK parameters as the sliding rows: a velocity row with no position target
+      this.twist = new AngularRow(ground, body);
+      this.twist.setSpookParams(1e7, 3, physics.h);
+      this.equations.push(this.twist);
+    } else this.twist = null;
   }
 
   override update(): void {
@@ -83,6 +116,8 @@ export class CoulombFriction extends Constraint implements StepHook {
     // without a coefficient the rows stay out of the solver: the body's contacts are only tracked
     const active = count > 0 && this.normalForce > 0 && (muForward > 0 || muSide > 0);
     this.forward.enabled = this.side.enabled = active;
+    if (this.twist) this.twist.enabled = active;
+    this.torsionLimit = 0;
     if (!active) return;
     p.scale(1 / count, p);
     n.normalize();
@@ -103,6 +138,36 @@ export class CoulombFriction extends Constraint implements StepHook {
     this.forward.minForce = -this.forward.maxForce;
     this.side.maxForce = muSide * this.normalForce * h;
     this.side.minForce = -this.side.maxForce;
+    if (this.twist) this.updateTwist(contacts, t, n, muSide, h);
+  }
+
+  /** The torsional row: axis n, bound mu_side N (a / 2), a from the contacts' spread along t. */
+  private updateTwist(
+    contacts: readonly ContactEquation[],
+    t: Vec3,
+    n: Vec3,
+    muSide: number,
+    h: number,
+  ): void {
+    const twist = this.twist!;
+    let lo = Infinity;
+    let hi = -Infinity;
+    for (const c of contacts) {
+      if (c.bj !== this.body && c.bi !== this.body) continue;
+      const along =
+        (c.bi.position.x + c.ri.x) * t.x +
+        (c.bi.position.y + c.ri.y) * t.y +
+        (c.bi.position.z + c.ri.z) * t.z;
+      if (along < lo) lo = along;
+      if (along > hi) hi = along;
+    }
+    const halfLength = (hi - lo) / 2;
+    this.torsionLimit = (muSide * this.normalForce * halfLength) / 2;
+    twist.setAxisVec(n);
+    twist.g = 0;
+    twist.targetRate = 0;
+    twist.maxForce = this.torsionLimit * h;
+    twist.minForce = -twist.maxForce;
   }
 
   afterStep(): void {
