@@ -9,20 +9,9 @@
  * (the site is the same at every x). The origin is the knoll's start at the table's height
  * (aerials_site.json's frame): the table top is y = 0, the lip 4 m uphill of the origin.
  *
- * A limit of the thesis's kicker for a rigid ski, measured with the 95.2 kg test sled on a 1.5 m
- * runner (tests/sports/aerials/takeoffSpeed.test.ts): the kicker turns 20 deg in its last metre
- * (E to D, a 2.8 m / 2.6 m arc) and keeps only 0.5 m straight at D's angle, less than a ski's
- * length. A rigid runner cannot follow that: it lifts off the kicker 1 to 6 times for a few
- * hundredths of a second and, as it passes the lip, comes down on the lip's edge with a peak normal
- * force of 37-81 kN over about 5 ms (40-85 body weights: an inelastic impact the contact reports
- * honestly, not a numerical spike). It still leaves along the lip (within 1 deg of 50 / 55 deg) at
- * the speeds of its class. A lone ski (A.3's ski with its boot, 4.1 kg) sent onto the kicker at
- * 39-63 km/h lifts off 2-20 times and peaks at 52-103 times its weight. Rounding the joints with
- * curvature-continuous turns (clothoid pairs, same tangent points and lip) instead of arcs was
- * tried and made it no better (peaks 64-161 times: the curvature's peak doubles): it is the ski
- * bridging 20 deg of turn in a metre, not a jump in curvature. A skier carries this through
- * compliant knees and hips, and a real ski flexes; the skier's integration should measure it on
- * the welded ski body.
+ * The ridden kicker is one arc from the table to the lip's angle and a ski-long straight at it,
+ * with Table 5.1's lip angle and height (data/site.ts KICKER_LIP_STRAIGHT_M says why it departs
+ * from the table's four segments: a rigid ski cannot follow their 2.8 m fillets and 0.5 m lip).
  */
 import { Vec3, type Body } from 'cannon-es';
 import { ChainBuilder, type TerrainChain } from '../../sim/chain';
@@ -34,7 +23,7 @@ import {
   INRUN,
   INRUN_TRANSITION_RADIUS_M,
   KICKER_BACK_M,
-  KICKER_FILLET_SHARE,
+  KICKER_LIP_STRAIGHT_M,
   KICKERS,
   KNOLL_RADIUS_M,
   LANDING,
@@ -125,6 +114,19 @@ export interface AerialSite {
 }
 
 /**
+ * The ridden kicker of a size: the lip's angle (rad, Table 5.1's D) and height (m, the rise of
+ * its segments G-D along the surface), and the radius (m) of the one arc from the table that turns
+ * to that angle and, with a straight of KICKER_LIP_STRAIGHT_M at it, reaches that height.
+ */
+export function kickerProfile(kicker: KickerSize): { angle: number; height: number; radius: number } {
+  const segments = KICKERS[kicker].segments;
+  const height = segments.reduce((sum, [deg, length]) => sum + length * sin(deg * DEG), 0);
+  const angle = segments[segments.length - 1][0] * DEG;
+  const radius = (height - KICKER_LIP_STRAIGHT_M * sin(angle)) / (1 - cos(angle));
+  return { angle, height, radius };
+}
+
+/**
  * Builds one lane's profile and names its places. `materials` replaces the snow (groomed, then
  * chopped: SITE_MATERIALS), e.g. with the thesis's for comparison.
  */
@@ -137,28 +139,12 @@ export function buildSite(
   b.line('in-run', GROOMED_SNOW, INRUN.lengthM);
   b.arcTo('transition', GROOMED_SNOW, INRUN_TRANSITION_RADIUS_M, 0);
   b.mark('table');
-  // the kicker's straight segments, from the table up; each joint rounded by a tangent arc
-  const lines: { name: string; angle: number; length: number }[] = [
-    { name: 'table', angle: 0, length: RUNUP_M },
-    ...KICKERS[kicker].segments.map(([deg, length], i) => ({
-      name: `kicker ${'GFED'[i]}`,
-      angle: deg * DEG,
-      length,
-    })),
-  ];
-  const tangent = lines.slice(1).map((l, i) => KICKER_FILLET_SHARE * Math.min(l.length, lines[i].length));
-  lines.forEach((l, i) => {
-    const before = i > 0 ? tangent[i - 1] : 0;
-    const after = i < tangent.length ? tangent[i] : 0;
-    b.line(l.name, GROOMED_SNOW, l.length - before - after);
-    if (i < tangent.length) {
-      const next = lines[i + 1];
-      const half = (next.angle - l.angle) / 2;
-      b.arcTo(`${l.name} to ${next.name}`, GROOMED_SNOW, (after * cos(half)) / sin(half), next.angle);
-    }
-  });
+  b.line('table', GROOMED_SNOW, RUNUP_M);
+  const { radius, angle } = kickerProfile(kicker);
+  b.arcTo('kicker transition', GROOMED_SNOW, radius, angle);
+  b.line('kicker lip', GROOMED_SNOW, KICKER_LIP_STRAIGHT_M);
   b.mark('lip');
-  const lipAngle = lines[lines.length - 1].angle;
+  const lipAngle = angle;
   // the back face down to the table, then the table on to the knoll: where the two meet is found
   // from the lip's height, known only once the kicker is built
   const lipHeight = b.at('lip')[1] - b.at('table')[1];
@@ -221,7 +207,8 @@ export function addSite(physics: PhysicsWorld, site: AerialSite): SiteInWorld {
 
 /**
  * Coulomb friction of a ski (or anything that slides along its own axis) on the site's snow: the
- * material of each contact's piece, along and across the body's `localForward` axis.
+ * material of each contact's piece, along and across the body's `localForward` axis, and the
+ * torsional row (friction.ts) that keeps a ski from turning freely about the snow's normal.
  */
 export function skiFriction(
   physics: PhysicsWorld,
@@ -234,7 +221,7 @@ export function skiFriction(
     out.forward = m?.along ?? 0;
     out.side = m?.across ?? 0;
   };
-  const f = new CoulombFriction(physics, body, terrain.ground, 0, 0, localForward, of);
+  const f = new CoulombFriction(physics, body, terrain.ground, 0, 0, localForward, of, { torsion: true });
   physics.world.addConstraint(f);
   physics.addHook(f);
   return f;

@@ -4,8 +4,20 @@
  * of each piece, and the named places the analysis reads.
  */
 import { describe, expect, it } from 'vitest';
-import { buildSite, SITE_MATERIALS, START_POSITIONS, startDistance } from '../../../src/sports/aerials/site';
-import { INRUN, KICKER_SIZES, KICKERS, LANDING } from '../../../src/sports/aerials/data/site';
+import {
+  buildSite,
+  kickerProfile,
+  SITE_MATERIALS,
+  START_POSITIONS,
+  startDistance,
+} from '../../../src/sports/aerials/site';
+import {
+  INRUN,
+  KICKER_LIP_STRAIGHT_M,
+  KICKER_SIZES,
+  KICKERS,
+  LANDING,
+} from '../../../src/sports/aerials/data/site';
 import { CHOPPED, GROOMED } from '../../../src/sports/aerials/snow';
 
 const DEG = Math.PI / 180;
@@ -32,15 +44,19 @@ describe.each(KICKER_SIZES)('the %s lane', (kicker) => {
     expect(site.landingArea.toZ).toBeCloseTo(landing.end[0], 12);
   });
 
-  it('rides the slopes of Table 5.1 from the table to the lip (D last), joined by tangent arcs', () => {
-    const slopes = KICKERS[kicker].segments.map(([deg]) => deg);
+  it("rides one arc from the table to D's angle and a ski-long straight at it, as high as Table 5.1's segments", () => {
+    const { radius, height } = kickerProfile(kicker);
+    // the radius the height, the angle and a 1.5 m straight leave (data/site.ts KICKER_LIP_STRAIGHT_M)
+    expect(radius).toBeCloseTo(kicker === 'small' ? 3.475 : 3.219, 3);
+    expect(site.kickerHeight).toBeCloseTo(height, 9);
     const toLip = pieces.slice(site.chain.indexOf('table'), site.chain.indexOf('kicker back'));
-    const ends = toLip.filter((p) => p.curvature > 0).map((p) => heading(p.endTangent));
-    slopes.forEach((deg, i) => expect(ends[i]).toBeCloseTo(deg, 10));
-    // the last 0.5 m before the lip is straight at D's angle
-    const last = toLip[toLip.length - 1];
+    expect(toLip.map((p) => p.name)).toEqual(['table', 'kicker transition', 'kicker lip']);
+    expect(1 / toLip[1].curvature).toBeCloseTo(radius, 9);
+    expect(heading(toLip[1].endTangent)).toBeCloseTo(KICKERS[kicker].segments[3][0], 10);
+    const last = toLip[2];
     expect(last.curvature).toBe(0);
-    expect(heading(last.startTangent)).toBeCloseTo(slopes[3], 10);
+    expect(last.length).toBe(KICKER_LIP_STRAIGHT_M);
+    expect(heading(last.startTangent)).toBeCloseTo(KICKERS[kicker].segments[3][0], 10);
   });
 
   it('is one continuous surface, smooth everywhere but at the kicker back (the lip and its foot)', () => {

@@ -55,16 +55,24 @@ export type KickerSize = keyof typeof KICKERS;
 export const KICKER_SIZES = Object.keys(KICKERS) as KickerSize[];
 
 /**
- * The joints of the kicker's segments (table-G, G-F, F-E, E-D) are rounded by tangent arcs, so a ski
- * is not kicked at a corner: each arc's tangent length (from the corner to where the arc meets each
- * line) is this share of the shorter of its two segments [C]. At one half the arcs take 1 m of the
- * table and of G, F and E at each of their ends and 0.5 m of E and D at their joint, so G and F are
- * touched by their arcs at their middles, E keeps 0.5 m straight and D its last 0.5 m at exactly D's
- * angle (the take-off angle stays the thesis's). Radii: small 22.9, 14.3, 6.7, 2.8 m; big 19.1,
- * 14.3, 6.0, 2.6 m. The corners stay on the lines of the thesis's segments, so the lip's height and
- * place are those of the straight reading.
+ * m: the straight the ridden kicker keeps at the lip's angle [C], a ski's length (A.3's ski is
+ * 1.50 m), so a ski leaves the lip lying on a straight, not bridging a bend.
+ *
+ * The ridden kicker departs from Table 5.1's segment reading. Read as four straights G-F-E-D
+ * joined by tangent arcs, it turns 20 deg in its last metre (arcs of 2.8 / 2.6 m) and keeps 0.5 m
+ * straight at D's angle: a rigid 1.5 m ski (the welded shin-boot-ski) cannot follow that. A sled
+ * of the skier's mass lifted off 1-6 times and came down on the lip's edge at 40-85 body weights;
+ * the skier fell before the lip. What the ski rides instead keeps the two numbers that shape the
+ * jump, the take-off angle (D: 50 / 55 deg) and the lip's height above the table (the segments'
+ * rise, sum of length x sin(slope): 2.39 / 2.60 m), and is the simplest profile a rigid ski can
+ * follow: from the table one arc of constant radius R turning to the lip's angle, then this
+ * straight. Its height is R (1 - cos D) + L sin D, so R = (H - L sin D) / (1 - cos D): 3.47 m
+ * small, 3.22 m big, the largest radius the height, angle and a ski-long straight allow (a shorter
+ * straight buys a larger radius; the thesis's own fillets were under 3 m). Table 5.1's G, F and E
+ * slopes are not ridden; they give the height. The normal load on this arc, measured on the skier
+ * (tests/sports/aerials/kicker.test.ts), is what the in-run's speed and this radius make it.
  */
-export const KICKER_FILLET_SHARE = 0.5;
+export const KICKER_LIP_STRAIGHT_M = 1.5;
 
 /** m: horizontal distance from the lip to the kicker's back foot on the table (its back face is not ridden) [C] */
 export const KICKER_BACK_M = 1;
