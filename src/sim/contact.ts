@@ -19,7 +19,7 @@
  * Frame: the chain's profile is the world's y-z plane, its s along world +z, its y world y; the
  * terrain is the same at every x.
  */
-import { Body, ContactEquation, Quaternion, Vec3 } from 'cannon-es';
+import { Body, Box, ContactEquation, Quaternion, Sphere, Vec3 } from 'cannon-es';
 import type { SurfaceHit, TerrainChain } from './chain';
 import type { ContactSource } from './worldStep';
 import type { PhysicsWorld } from './world';
@@ -315,5 +315,37 @@ export function runnerPoints(face: RunningFace, count: number): Vec3[] {
     for (const side of [-face.halfWidth, face.halfWidth])
       out.push(station.clone().addScaledVector(side, across, new Vec3()));
   }
+  return out;
+}
+
+/**
+ * Contact points on a body's own colliding shapes (its frame, m): the eight corners of each box,
+ * and for each sphere the six points of its axes and the eight of its diagonals on its surface
+ * (a sphere rolling on the terrain touches near one of them: within 1 - cos 35 deg of its radius,
+ * 2 cm on a 0.11 m head). Shapes cannon's narrowphase skips (a collision mask of 0) are left out.
+ */
+export function shapePoints(body: Body): Vec3[] {
+  const out: Vec3[] = [];
+  const local = new Vec3();
+  const d = 1 / Math.sqrt(3);
+  body.shapes.forEach((shape, i) => {
+    if (shape.collisionFilterMask === 0) return;
+    const offset = body.shapeOffsets[i];
+    const turn = body.shapeOrientations[i];
+    let points: Vec3[];
+    if (shape instanceof Box) {
+      const h = shape.halfExtents;
+      points = boxCorners(h.x, h.y, h.z);
+    } else if (shape instanceof Sphere) {
+      const r = shape.radius;
+      points = [];
+      for (const s of [-r, r]) points.push(new Vec3(s, 0, 0), new Vec3(0, s, 0), new Vec3(0, 0, s));
+      for (const p of boxCorners(r * d, r * d, r * d)) points.push(p);
+    } else throw new Error(`no contact points for a ${shape.constructor.name}`);
+    for (const p of points) {
+      turn.vmult(p, local);
+      out.push(local.vadd(offset));
+    }
+  });
   return out;
 }

@@ -15,7 +15,7 @@
  * The header: the number of steps of the frame in which any link of the character touched the
  * environment.
  */
-import type { Body, ContactEquation, Equation, FrictionEquation } from 'cannon-es';
+import { FrictionEquation, type Body, type ContactEquation, type Equation } from 'cannon-es';
 import type { PhysicsWorld, StepHook } from './world';
 
 export const CONTACT_FRAME_HEADER = 1;
@@ -39,7 +39,11 @@ export type SurfaceOf = (px: number, py: number, pz: number, nx: number, ny: num
 /** Tangential rows acting at one point on one body (a Coulomb friction constraint). */
 export interface FrictionRows {
   readonly body: Body;
-  /** FrictionEquations, each pushing the body (their bj) along its `t` at bj.position + rj */
+  /**
+   * FrictionEquations, each pushing the body (their bj) along its `t` at bj.position + rj; any
+   * other row is a torque on the body (a torsional friction row, its Jacobian's rotational part on
+   * bj the axis), logged as angular impulse alone, at the body's centre
+   */
   readonly equations: readonly Equation[];
 }
 
@@ -111,7 +115,17 @@ export class ContactLog implements StepHook {
       if (group === undefined) continue;
       for (const row of rows.equations) {
         if (!row.enabled || row.multiplier === 0) continue;
-        const eq = row as FrictionEquation;
+        if (!(row instanceof FrictionEquation)) {
+          const a = row.jacobianElementB.rotational;
+          const p = row.bj.position;
+          const m = row.multiplier * h;
+          const o = this.slotOf(group, this.options.surfaceOf(p.x, p.y, p.z, 0, 1, 0));
+          this.frames.data[o + 3] += a.x * m;
+          this.frames.data[o + 4] += a.y * m;
+          this.frames.data[o + 5] += a.z * m;
+          continue;
+        }
+        const eq = row;
         const t = eq.t;
         const p = eq.bj.position;
         const px = p.x + eq.rj.x;
@@ -175,6 +189,13 @@ export class ContactLog implements StepHook {
     c[2] /= this.totalMass;
   }
 
+  /** Where a group's and surface's six numbers start in the frame in progress. */
+  private slotOf(group: number, surface: number): number {
+    return (
+      this.offset + CONTACT_FRAME_HEADER + (group * this.frames.surfaces.length + surface) * CONTACT_SLOT
+    );
+  }
+
   private add(
     group: number,
     surface: number,
@@ -187,8 +208,7 @@ export class ContactLog implements StepHook {
     h: number,
   ): void {
     const d = this.frames.data;
-    const o =
-      this.offset + CONTACT_FRAME_HEADER + (group * this.frames.surfaces.length + surface) * CONTACT_SLOT;
+    const o = this.slotOf(group, surface);
     const jx = fx * h;
     const jy = fy * h;
     const jz = fz * h;

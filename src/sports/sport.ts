@@ -104,8 +104,11 @@ export interface SportDefinition<Env = unknown, ActionId extends string = string
   readonly actions: readonly SportAction<ActionId>[];
   /** the actions a motion may start with, at t = 0 */
   readonly startActions: readonly ActionId[];
-  /** why this sequence of actions cannot be simulated, as "event 2: ..." (null when it can) */
-  readonly sequenceProblem: (ids: readonly string[]) => string | null;
+  /**
+   * why this sequence of actions cannot be simulated, as "event 2: ..." (null when it can); with
+   * the environment, also what the environment rules out (aerials: a start for the other kicker)
+   */
+  readonly sequenceProblem: (ids: readonly string[], environment?: Env) => string | null;
   readonly landmarks: Landmarks;
   readonly words: SportWords;
   readonly cameras: readonly CameraFraming[];

@@ -23,6 +23,14 @@ export const UPRIGHT_LIMIT = (30 * Math.PI) / 180;
 /** What touched the snow, as the arena's contact groups say it. */
 export type TouchingPart = 'skis' | 'hands' | 'trunk' | 'head' | 'seat';
 
+/** the parts other than the skis, each with the moment (RecordedMoments key) the arena records its first touch in */
+export const TOUCH_MOMENTS: Readonly<Record<Exclude<TouchingPart, 'skis'>, string>> = {
+  hands: 'handsTouch',
+  trunk: 'trunkTouch',
+  head: 'headTouch',
+  seat: 'seatTouch',
+};
+
 export type CrashKind =
   'hand drag' | 'back-slap' | 'fell forward' | 'fell on the side' | 'sat down' | 'not upright';
 

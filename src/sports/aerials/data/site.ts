@@ -86,3 +86,38 @@ export const LANDING = { angleDeg: 37, lengthM: 30 } as const;
 export const OUTRUN_TRANSITION_RADIUS_M = 25;
 /** m: flat out-run [C]; not found */
 export const OUTRUN_M = 40;
+
+/**
+ * A start position on the in-run: the speed class it is placed for (the real take-off speeds of
+ * aerials_site.json `takeoff_speeds`) and its distance down the in-run from the top, along the
+ * surface. The distances were found by sliding the 95.2 kg test sled (the thesis skier's mass,
+ * standing drag area) down each lane: tests/sports/aerials/takeoffSpeed.test.ts measures them.
+ */
+export interface StartPosition {
+  readonly name: 'single' | 'double' | 'triple';
+  /** m along the in-run from its top */
+  readonly distanceDownM: number;
+  /**
+   * km/h: the real take-off speeds of that class: single ~24 mph = 38.6 km/h and double ~30 mph =
+   * 48.3 km/h (the Independent [S], "approximately": taken +/- 2 mph), triple 57.9 (36 mph, the
+   * Independent) to 70 km/h (FIS wiki) [S], the sources' extremes
+   */
+  readonly speedKmh: readonly [number, number];
+}
+
+export const START_POSITIONS: readonly StartPosition[] = [
+  { name: 'single', distanceDownM: 39, speedKmh: [35.4, 41.8] },
+  { name: 'double', distanceDownM: 27, speedKmh: [45.1, 51.5] },
+  { name: 'triple', distanceDownM: 0, speedKmh: [57.9, 70] },
+];
+
+/**
+ * m down the in-run from its top for the start action's position parameter x in [0, 1] (thesis
+ * Table B.2 "start position"): 0 is the single's start, 1 the top (the triple's), linear between,
+ * so x = 0.31 is the double's (27 m down).
+ */
+export function startDistance(x: number): number {
+  if (!(x >= 0 && x <= 1)) throw new Error(`a start position of ${x}, not in [0, 1]`);
+  const lowest = START_POSITIONS[0].distanceDownM;
+  return (1 - x) * lowest;
+}

@@ -1,0 +1,160 @@
+/**
+ * Freestyle aerial skiing's engine on the seam (src/sports/engine.ts): the skier of tables A.3/A.4
+ * on the site's lane of the environment's kicker (./simulation.ts), run event by event as diving's
+ * runner does, judged by ./analysis.ts, with the thesis's landing cost (4.3.2) as the optimizer's
+ * metric. Not registered in ENGINES yet: the app's sport chooser comes with that.
+ */
+import { STEP } from '../../sim/world';
+import type { Recording } from '../../sim/recording';
+import type { EngineEvent, SportEngine, SportSimulation } from '../engine';
+import { AERIALS_ACTION_BY_ID } from './actions';
+import { analyzeJump, JUMP_PROBLEM_KINDS, NO_LANDING_COST, type JumpAnalysis } from './analysis';
+import type { KickerSize } from './data/site';
+import type { AerialsEnvironment } from './index';
+import { SKIER_BALANCE, SKIER_LANDMARKS } from './landmarks';
+import { skierPose } from './pose';
+import { AerialsSimulation, type AerialsSnapshot } from './simulation';
+import { SKIER } from './skier';
+
+/** What `npm run simulate` will print for a jump, and the result card reads. */
+export interface AerialsReport extends JumpAnalysis {
+  readonly sport: 'aerials';
+  readonly kicker: KickerSize;
+  /** s simulated */
+  readonly duration: number;
+  readonly wallSeconds: number;
+  /** events after the jump was over, not simulated */
+  readonly eventsAfterTheEnd: number;
+}
+
+/** s simulated after the last event if the jump is not over by then */
+export const AFTER_LAST_EVENT = 6;
+/** s: no jump is simulated beyond this */
+export const MAX_DURATION = 60;
+/** rad (5 deg): the timing window holds the values whose cost is within its square of the best (diving's) */
+export const LANDING_WINDOW_TOLERANCE = (5 * Math.PI) / 180;
+
+const stepOf = (t: number): number => Math.round(t / STEP);
+const endStepFor = (events: readonly EngineEvent[], until?: number): number =>
+  stepOf(Math.min(MAX_DURATION, until ?? events[events.length - 1].t + AFTER_LAST_EVENT));
+
+const asSkier = (simulation: SportSimulation): AerialsSimulation =>
+  simulation as unknown as AerialsSimulation;
+
+/** One recorded frame past the end of the landing area, or the jump over: the landing is measured. */
+const landingMeasured = (simulation: SportSimulation): boolean => {
+  const s = asSkier(simulation);
+  const end = s.moments.landingAreaEnd;
+  return s.finished || (end !== null && s.time >= end + s.recording.frameInterval);
+};
+
+type Stop = 'end' | 'finished' | 'measured';
+const STOPS: Readonly<Record<Stop, (s: AerialsSimulation) => boolean>> = {
+  end: () => false,
+  finished: (s) => s.finished,
+  measured: (s) => landingMeasured(s as unknown as SportSimulation),
+};
+
+/**
+ * From the simulation's state, applies events[from...] at the start of the 1 ms step nearest each
+ * one's time, keeping a snapshot just before each, until endStep or the stop; events after the
+ * stop are not simulated to (diving's runEvents).
+ */
+function runEvents(
+  simulation: AerialsSimulation,
+  events: readonly EngineEvent[],
+  from: number,
+  snapshots: AerialsSnapshot[],
+  endStep: number,
+  stopWhen: Stop,
+): void {
+  const stop = STOPS[stopWhen];
+  for (let i = from; i < events.length; i++) {
+    const at = stepOf(events[i].t);
+    if (at > endStep) break;
+    while (simulation.stepCount < at && !stop(simulation)) simulation.step();
+    if (simulation.stepCount < at) break;
+    snapshots[i] = simulation.snapshot();
+    simulation.apply(events[i].action, events[i].x, events[i].y);
+  }
+  while (simulation.stepCount < endStep && !stop(simulation)) simulation.step();
+}
+
+const createArena = ({ kicker }: AerialsEnvironment, start: EngineEvent): AerialsSimulation =>
+  new AerialsSimulation(kicker, start);
+
+export const AERIALS_ENGINE: SportEngine<AerialsEnvironment, AerialsReport> = {
+  id: 'aerials',
+  character: SKIER,
+  balance: SKIER_BALANCE,
+  landmarks: SKIER_LANDMARKS,
+  createArena: (environment, start) => createArena(environment, start),
+  simulate: (environment, events, options = {}) => {
+    if (events.length === 0) throw new Error('a jump needs at least one event');
+    const simulation = createArena(environment, events[0]);
+    const snapshots: AerialsSnapshot[] = [];
+    runEvents(
+      simulation,
+      events,
+      0,
+      snapshots,
+      endStepFor(events, options.until),
+      options.until === undefined ? 'finished' : 'end',
+    );
+    return { simulation, snapshots };
+  },
+  runFrom: (simulation, events, from, snapshots, stop) =>
+    runEvents(
+      asSkier(simulation),
+      events,
+      from,
+      snapshots as AerialsSnapshot[],
+      endStepFor(events),
+      stop === 'measured' ? 'measured' : 'finished',
+    ),
+  verdict: (recording, { kicker }) => {
+    const a = analyzeJump(recording, kicker);
+    return {
+      code: a.code,
+      name: a.name,
+      valid: a.landed,
+      problem: a.problem === null ? null : { kind: a.problemKind ?? JUMP_PROBLEM_KINDS[0], words: a.problem },
+    };
+  },
+  report: (recording, { kicker }, wallSeconds, eventsAfterTheEnd) => ({
+    sport: 'aerials',
+    kicker,
+    ...analyzeJump(recording, kicker),
+    duration: recording.duration,
+    wallSeconds,
+    eventsAfterTheEnd,
+  }),
+  metric: {
+    label: 'landing cost',
+    unit: 'rad²',
+    worst: NO_LANDING_COST,
+    cost: (recording: Recording, { kicker }) => analyzeJump(recording, kicker).landingCost ?? NO_LANDING_COST,
+    windowTolerance: LANDING_WINDOW_TOLERANCE,
+    measured: landingMeasured,
+  },
+  targetPose: (action, x, y) => {
+    const a = AERIALS_ACTION_BY_ID.get(action);
+    if (!a) throw new Error(`unknown action "${action}"`);
+    const value = (axis: typeof a.x, u: number) =>
+      axis === null ? 0 : axis.from + (axis.to - axis.from) * u;
+    return skierPose(a.command(value(a.x, x), value(a.y, y)).pose);
+  },
+  live: {
+    phase: (simulation) => {
+      const s = asSkier(simulation);
+      if (s.moments.touchdown !== null) return 'landed';
+      return s.stepCount === 0 || !s.airborne ? 'in-run' : 'flight';
+    },
+    airborne: (simulation) => {
+      const s = asSkier(simulation);
+      return s.stepCount > 0 && s.airborne && s.moments.touchdown === null;
+    },
+    // every skier is built facing +z, down the site
+    facing: () => 1,
+  },
+};

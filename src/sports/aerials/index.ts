@@ -1,0 +1,78 @@
+/**
+ * Freestyle aerial skiing as a sport of the seam (src/sports/sport.ts): the small and big kickers
+ * of Table 5.1, the fourteen actions of table B.2 in palette order with the stage rule of thesis
+ * 5.4, the skier's landmark links, the words of the HUD, the cameras and the gallery of the
+ * thesis's twelve jumps (none authored yet). Data and pure rules only (no cannon-es): the physics
+ * is ./engine.ts. Not registered in SPORTS yet: the app's sport chooser comes with that.
+ */
+import * as v from 'valibot';
+import { got, record } from '../../motion/schema';
+import type { SportDefinition } from '../sport';
+import { AERIALS_ACTIONS, sequenceProblem, type AerialsActionId } from './actions';
+import { KICKER_SIZES, type KickerSize } from './data/site';
+import { SKIER_LANDMARKS } from './landmarks';
+
+/** Where a jump happens: the lane of the small or the big kicker. */
+export interface AerialsEnvironment {
+  readonly kicker: KickerSize;
+}
+
+/** The twelve jumps the thesis made (5.4), in its order. */
+export const THESIS_JUMPS: readonly string[] = [
+  'bFF',
+  'bL',
+  'bLLT',
+  'bLTL',
+  'bPP',
+  'bTT',
+  'fF',
+  'fL',
+  'fPP',
+  'fT',
+  'fTT',
+  'fTTT',
+];
+
+export const AERIALS_ENVIRONMENT_SCHEMA = record(
+  {
+    kicker: v.picklist(KICKER_SIZES, (issue) => `must be "small" or "big" ${got(issue)}`),
+  },
+  'an environment',
+);
+
+export const AERIALS: SportDefinition<AerialsEnvironment, AerialsActionId> = {
+  id: 'aerials',
+  title: 'Freestyle aerial skiing',
+  environment: {
+    schema: AERIALS_ENVIRONMENT_SCHEMA,
+    initial: { kicker: 'small' },
+    choices: [
+      { label: 'small kicker', environment: { kicker: 'small' } },
+      { label: 'big kicker', environment: { kicker: 'big' } },
+    ],
+    canonical: ({ kicker }) => ({ kicker }),
+    label: ({ kicker }) => `${kicker} kicker`,
+  },
+  actions: AERIALS_ACTIONS,
+  startActions: ['start-big', 'start-small'],
+  sequenceProblem: (ids, environment) => sequenceProblem(ids, environment?.kicker ?? null),
+  landmarks: SKIER_LANDMARKS,
+  words: {
+    athlete: 'skier',
+    motion: 'jump',
+    environment: 'kicker',
+    phases: { 'in-run': 'on the in-run', flight: 'in flight', landed: 'landed' },
+  },
+  cameras: [
+    { id: 'side', label: 'Side' },
+    { id: 'follow', label: 'Follow' },
+    { id: 'front', label: 'Front' },
+  ],
+  gallery: {
+    dir: 'public/motions/aerials',
+    manifest: 'gallery.json',
+    slots: [],
+    // none of the thesis's jumps is authored yet: each leaves the list as its motion makes its code
+    pending: THESIS_JUMPS,
+  },
+};
