@@ -72,6 +72,11 @@ export interface DofSpec {
    * an action drive the dof with effort instead of tracking a pose
    */
   readonly maxSpeed?: number;
+  /**
+   * rad, anatomical (the pose's sign): the range the joint's bones allow (a knee does not bend
+   * backward), held by one-sided rows (src/sim/joints/joint.ts JointLimit); hinges only; none if absent
+   */
+  readonly range?: readonly [min: number, max: number];
 }
 
 export interface JointSpec {

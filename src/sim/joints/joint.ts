@@ -18,6 +18,53 @@ export const KIND_BY_DOF_COUNT: Readonly<Record<number, JointKind>> = {
   3: 'ball',
 };
 
+/**
+ * N m/rad and N m s/rad: the stop at the end of a hinge's range, a stiff damped spring (the
+ * ligaments and bone of a knee at full extension) as a one-sided implicit PD row on the violation
+ * g = angle - limit (physics notes 5 and 6): in the solve only while the angle is past the limit,
+ * and only pushing it back (its impulse bounded by 0 on the other side). A hard row (no softness)
+ * stopped a knee extending at 0.5 rad/s dead in one step: the skier standing under the soft landing
+ * gains lost half its load on the snow for a moment as the body rebounded. At 2e4 N m/rad a stop
+ * carrying 1000 N m gives 3 deg; 200 N m s/rad damps it within a few ms.
+ */
+export const LIMIT_STIFFNESS = 2e4;
+export const LIMIT_DAMPING = 200;
+
+/** A hinge's range in joint coordinates (rad) and the one-sided row that holds it. */
+export class JointLimit {
+  readonly row: AngularRow;
+  constructor(
+    parent: Body,
+    child: Body,
+    readonly min: number,
+    readonly max: number,
+  ) {
+    this.row = new AngularRow(parent, child);
+    this.row.enabled = false;
+  }
+
+  /** Sets the row for the angle now about the world axis the joint turns about. */
+  update(angle: number, axis: Vec3, h: number): void {
+    const row = this.row;
+    const low = angle - this.min;
+    const high = angle - this.max;
+    if (low < 0) {
+      row.makePd(LIMIT_STIFFNESS, LIMIT_DAMPING, 0, h);
+      row.g = low;
+      row.minForce = 0;
+    } else if (high > 0) {
+      row.makePd(LIMIT_STIFFNESS, LIMIT_DAMPING, 0, h);
+      row.g = high;
+      row.maxForce = 0;
+    } else {
+      row.enabled = false;
+      return;
+    }
+    row.targetRate = 0;
+    row.setAxisVec(axis);
+  }
+}
+
 export class Joint extends Constraint {
   readonly kind: JointKind;
   readonly parent: Body;
@@ -62,6 +109,8 @@ export class Joint extends Constraint {
     h: number,
     parentFrame: Quaternion | null = null,
     childFrame: Quaternion | null = null,
+    /** a hinge's range in joint coordinates (rad), or null */
+    range: readonly [number, number] | null = null,
   ) {
     super(parent, child, { collideConnected: false, wakeUpBodies: false });
     this.parent = parent;
@@ -85,7 +134,13 @@ export class Joint extends Constraint {
     this.angles = new Float64Array(dofAxes.length);
     this.targetRotation = new ComposedRotation(dofAxes);
     this.equations.push(...this.point.rows, ...this.pdRows, ...this.lockRows);
+    if (range !== null && dofAxes.length !== 1) throw new Error(`joint ${name}: a range on a hinge only`);
+    this.limit = range === null ? null : new JointLimit(parent, child, range[0], range[1]);
+    if (this.limit) this.equations.push(this.limit.row);
   }
+
+  /** the hinge's range and its row, or null */
+  readonly limit: JointLimit | null;
 
   /** The parent's table frame in the world: its body's quaternion itself when the frames agree. */
   parentOrientation(): Quaternion {

@@ -70,10 +70,17 @@ const STRENGTH = { hip: 300, knee: 300, trunk: 300 } as const;
 /** rad/s: the legs' extensors' unloaded speed, the diver's (diver.ts SPEED), for a driven takeoff. */
 const SPEED = { hip: 24, knee: 28 } as const;
 
+/**
+ * rad: the knee's range, anatomical flexion: from straight (it does not bend backward: under the
+ * kicker's several body weights a straight knee with only its PD row bent 68 deg backward) to
+ * 150 deg, a deep squat's.
+ */
+const KNEE_RANGE = [0, (150 * Math.PI) / 180] as const;
+
 const dof = (
   key: string,
   axis: DofSpec['axis'],
-  limits: { maxTorque?: number; maxSpeed?: number } = {},
+  limits: { maxTorque?: number; maxSpeed?: number; range?: readonly [number, number] } = {},
 ): DofSpec => {
   const phases = SKIER_GAINS[key];
   const gains = {} as Record<Phase, { kp: number; kd: number }>;
@@ -222,7 +229,7 @@ export const SKIER: CharacterTable = {
       child: 'ski',
       sided: true,
       location: [0.086, -0.475, 0.025],
-      dofs: [dof('knee.x', 'x', { maxTorque: STRENGTH.knee, maxSpeed: SPEED.knee })],
+      dofs: [dof('knee.x', 'x', { maxTorque: STRENGTH.knee, maxSpeed: SPEED.knee, range: KNEE_RANGE })],
     },
     {
       name: 'waist',
