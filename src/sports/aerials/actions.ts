@@ -137,8 +137,8 @@ function start(id: AerialsActionId, label: string, note: string, kicker: KickerS
       pose: { ...SKIER_POSES.inrun, arms: { ...ARMS_FORWARD, elevation: arms } },
       duration: 0.4,
       balance: upright,
-      // the start positions were placed for the standing drag area (site.ts START_POSITIONS)
-      posture: 'standing',
+      // the in-run pose is a crouch (knees 20 deg, trunk over them): its drag area is the crouch's
+      posture: 'crouch',
     }),
   };
 }

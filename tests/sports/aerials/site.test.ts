@@ -93,7 +93,7 @@ describe.each(KICKER_SIZES)('the %s lane', (kicker) => {
     // the start action's x: 0 the single's start, 1 the top
     expect(startDistance(0)).toBe(START_POSITIONS[0].distanceDownM);
     expect(startDistance(1)).toBe(0);
-    expect(startDistance(1 - 27 / 39)).toBeCloseTo(27, 10);
+    expect(startDistance(1 - 27 / 43)).toBeCloseTo(27, 10);
     expect(() => startDistance(1.5)).toThrow();
   });
 

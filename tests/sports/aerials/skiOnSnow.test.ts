@@ -166,3 +166,33 @@ describe('bodies whose frame is not the ski', () => {
     );
   });
 });
+
+describe('a ski turning about the snow normal (the torsional friction row, src/sim/friction.ts)', () => {
+  it('a spin on the flat table stops at the patch torque mu_side N a / 2, within 5 %', () => {
+    const s = slider(site.chain, SKI_SIZE, MASS, 0);
+    const p = site.chain.pieces[site.chain.indexOf('table')];
+    const z = (p.start[0] + p.end[0]) / 2;
+    placeOnSurface(s, { z, y: p.start[1], angleDeg: 0 }, SKI_SIZE[1] / 2, 0);
+    for (let i = 0; i < 50; i++) s.physics.step();
+    s.body.angularVelocity.set(0, 1, 0);
+    s.physics.step();
+    const w0 = s.body.angularVelocity.y;
+    const steps = 20;
+    for (let i = 0; i < steps; i++) s.physics.step();
+    const measured = (w0 - s.body.angularVelocity.y) / (steps * s.physics.h);
+    // the whole base on the snow: a = 0.75 m; N = m g; I about the normal m (w^2 + l^2) / 12
+    const [w, , l] = SKI_SIZE;
+    const torque = (GROOMED.across * MASS * GRAVITY * (l / 2)) / 2;
+    const inertia = (MASS * (w * w + l * l)) / 12;
+    expect(s.body.angularVelocity.y).toBeGreaterThan(0);
+    expect(Math.abs(measured / (torque / inertia) - 1)).toBeLessThan(0.05);
+  });
+
+  it('a ski sliding down the in-run, nudged 2 deg off the fall line, keeps its heading', () => {
+    const s = slider(site.chain, SKI_SIZE, MASS, 0);
+    placeOnSurface(s, site.startPoint(10), SKI_SIZE[1] / 2, 10, 2);
+    for (let i = 0; i < 3000; i++) s.physics.step();
+    const f = s.body.quaternion.vmult(new Vec3(0, 0, 1));
+    expect(Math.abs((Math.atan2(f.x, f.z) * 180) / Math.PI - 2)).toBeLessThan(0.5);
+  });
+});

@@ -48,3 +48,12 @@ export function runUntil(
   for (; i < maxSteps && !done(s); i++) s.step();
   return i;
 }
+
+/** s: the single's start reaches the table's middle at about 5.6 s and the lip at about 6.2 s */
+/** the straight jump of straightJump.test.ts: start (single), crouch, takeoff forward at 50 %, landing */
+export const STRAIGHT_JUMP = [
+  { t: 0, action: 'start-small', x: 0, y: 0.3 },
+  { t: 5.2, action: 'crouch-arms-up', x: 0, y: 0 },
+  { t: 5.6, action: 'takeoff-forward', x: 0.5, y: 0.5 },
+  { t: 6.7, action: 'landing', x: 0.4, y: 0.4 },
+];

@@ -42,7 +42,9 @@ function takeoff(
 }
 
 describe.each(KICKER_SIZES)('the %s kicker', (kicker) => {
-  // measured, km/h (small / big): single 39.9 / 39.0, double 48.7 / 48.0, triple 62.8 / 62.0
+  // measured, km/h (small / big) on the segment-reading kicker, with the single's start at 39 m:
+  // single 39.9 / 39.0, double 48.7 / 48.0, triple 62.8 / 62.0 (the start positions are now the
+  // skier's, skierTakeoff.test.ts; the sled still takes off within each class)
   it.each(START_POSITIONS)('the $name start ($distanceDownM m down) takes off in its class', (start) => {
     const { kmh, angleDeg } = takeoff(kicker, start.distanceDownM);
     expect(kmh).toBeGreaterThanOrEqual(start.speedKmh[0]);

@@ -90,8 +90,11 @@ export const OUTRUN_M = 40;
 /**
  * A start position on the in-run: the speed class it is placed for (the real take-off speeds of
  * aerials_site.json `takeoff_speeds`) and its distance down the in-run from the top, along the
- * surface. The distances were found by sliding the 95.2 kg test sled (the thesis skier's mass,
- * standing drag area) down each lane: tests/sports/aerials/takeoffSpeed.test.ts measures them.
+ * surface. The distances were first found with a 95.2 kg test sled (the thesis skier's mass,
+ * standing drag area; tests/sports/aerials/takeoffSpeed.test.ts) and then set for the skier
+ * itself riding in its in-run crouch (crouch drag area; tests/sports/aerials/skierTakeoff.test.ts):
+ * from 39 m down the skier left the small kicker at 42.2 km/h, past the single's range, so the
+ * single's start is 43 m down; the double's and the triple's (the top) stayed in their classes.
  */
 export interface StartPosition {
   readonly name: 'single' | 'double' | 'triple';
@@ -106,7 +109,7 @@ export interface StartPosition {
 }
 
 export const START_POSITIONS: readonly StartPosition[] = [
-  { name: 'single', distanceDownM: 39, speedKmh: [35.4, 41.8] },
+  { name: 'single', distanceDownM: 43, speedKmh: [35.4, 41.8] },
   { name: 'double', distanceDownM: 27, speedKmh: [45.1, 51.5] },
   { name: 'triple', distanceDownM: 0, speedKmh: [57.9, 70] },
 ];
@@ -114,7 +117,7 @@ export const START_POSITIONS: readonly StartPosition[] = [
 /**
  * m down the in-run from its top for the start action's position parameter x in [0, 1] (thesis
  * Table B.2 "start position"): 0 is the single's start, 1 the top (the triple's), linear between,
- * so x = 0.31 is the double's (27 m down).
+ * so x = 0.37 is the double's (27 m down).
  */
 export function startDistance(x: number): number {
   if (!(x >= 0 && x <= 1)) throw new Error(`a start position of ${x}, not in [0, 1]`);
