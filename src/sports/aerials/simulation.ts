@@ -17,6 +17,13 @@
  * meets it with the boots' boxes); it opens GATE_OPENS s after the start (the athlete settles in
  * the gate), by no longer colliding. A crash, the skier stopped, or the skier past the landing
  * area ends the jump.
+ *
+ * Moments (RecordedMoments, s): lastSupportContact, the last step a ski's base touched the in-run
+ * or the kicker (up to the lip: the take-off); touchdown, the first touch of anything past the lip
+ * after it (the landing area, or the table short of the knoll: a short landing is a landing too);
+ * landingAreaEnd, the skis past the end of the landing hill; gateOpened; and each part's first
+ * touch of the snow anywhere (handsTouch, trunkTouch, headTouch, seatTouch: landing.ts
+ * TOUCH_MOMENTS), from which a crash is named.
  */
 import { Body, Box, Quaternion, Vec3 } from 'cannon-es';
 import {
