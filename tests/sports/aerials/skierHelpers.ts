@@ -7,7 +7,11 @@ import { Vec3 } from 'cannon-es';
 import { centerOfMass } from '../../../src/sim/character/measure';
 import { tableOrientation } from '../../../src/sim/character/build';
 import { Quaternion } from 'cannon-es';
-import type { AerialsSimulation } from '../../../src/sports/aerials/simulation';
+import { AerialsSimulation } from '../../../src/sports/aerials/simulation';
+import { analyzeJump } from '../../../src/sports/aerials/analysis';
+import { START_POSITIONS } from '../../../src/sports/aerials/site';
+import type { KickerSize } from '../../../src/sports/aerials/data/site';
+import { GRAVITY } from '../../../src/sim/world';
 
 /** deg: the trunk's (pelvis to head) angle from the snow's normal under the skis, forward, and its tilt out of the site's side plane */
 export function trunkAngles(s: AerialsSimulation): { pitch: number; roll: number } {
@@ -57,3 +61,47 @@ export const STRAIGHT_JUMP = [
   { t: 5.6, action: 'takeoff-forward', x: 0.5, y: 0.5 },
   { t: 6.7, action: 'landing', x: 0.4, y: 0.4 },
 ];
+
+/** x of the start action for a distance down the in-run (site.ts startDistance inverted) */
+export const startX = (distanceDownM: number) => 1 - distanceDownM / START_POSITIONS[0].distanceDownM;
+
+/**
+ * The skier from a start, in its in-run crouch, to just after its skis leave the kicker: its
+ * take-off speed (km/h) and the skis' normal load in body weights (8 ms means) before the kicker
+ * (after the gate opened) and on it.
+ */
+export function rideToTakeoff(
+  kicker: KickerSize,
+  distanceDownM: number,
+): { kmh: number | null; peakBefore: number; peakOnKicker: number } {
+  const s = new AerialsSimulation(kicker, {
+    t: 0,
+    action: kicker === 'small' ? 'start-small' : 'start-big',
+    x: startX(distanceDownM),
+    y: 0.3,
+  });
+  const weight = s.character.totalMass * GRAVITY;
+  let window = 0;
+  let steps = 0;
+  let peakOnKicker = 0;
+  let peakBefore = 0;
+  const kickerFrom = s.site.chain.pieces[s.site.chain.indexOf('kicker transition')].start[0];
+  runUntil(
+    s,
+    (sim) => {
+      window += sim.friction[0].normalForce + sim.friction[1].normalForce;
+      if (++steps === 8) {
+        const bw = window / 8 / weight;
+        const z = sim.character.linkByName.get('skiL')!.body.position.z;
+        if (z > kickerFrom - 0.75) peakOnKicker = Math.max(peakOnKicker, bw);
+        else if (sim.moments.gateOpened !== null) peakBefore = Math.max(peakBefore, bw);
+        window = 0;
+        steps = 0;
+      }
+      const up = sim.moments.lastSupportContact;
+      return sim.airborne && up !== null && sim.time > up + 0.05;
+    },
+    12000,
+  );
+  return { kmh: analyzeJump(s.recording, kicker, s.site).takeoffSpeedKmh, peakBefore, peakOnKicker };
+}
