@@ -1,3 +1,4 @@
+import { availableParallelism } from 'node:os';
 import { configDefaults, defineConfig } from 'vitest/config';
 
 export default defineConfig({
@@ -12,6 +13,9 @@ export default defineConfig({
           include: ['tests/**/*.test.ts'],
           exclude: [...configDefaults.exclude, 'tests/e2e/**'],
           environment: 'node',
+          // every core: Vitest's default leaves one for its own process, which on a 2-core machine
+          // ran the simulation-heavy files one at a time (269 s; its main process idles meanwhile)
+          maxWorkers: availableParallelism(),
         },
       },
       {

@@ -36,6 +36,8 @@ describe('two tabs', () => {
     await waitForRecording(b);
     const other = await b.evaluate(() => window.__ap!.offline().history.present.length);
     expect(other).not.toBe(5);
+    // the save is debounced after the recording: wait for it rather than for a time
+    await waitForAutosave(b);
     expect(await stored(b)).toEqual({ current: other, recent: [5] });
 
     // the first tab is told, and saves nothing over the other meanwhile
