@@ -133,6 +133,16 @@ export class MotionLibrary {
     return { current, recent, problems };
   }
 
+  /** The current motion as stored now (another tab may have saved it), or null when none is readable. */
+  storedCurrent(): MotionDocument | null {
+    try {
+      const current = this.readCurrent();
+      return current.kind === 'readable' ? current.motion : null;
+    } catch {
+      return null;
+    }
+  }
+
   /** Saves the current motion (call it, debounced, as the motion changes). */
   save(doc: MotionDocument): LibraryResult {
     return this.attempt('save the motion', () => {

@@ -21,6 +21,8 @@ export class MotionKeeper {
   private timer: ReturnType<typeof setTimeout> | null = null;
   /** false while the motion on the timeline could not be kept: saving it would replace the last one kept */
   private keeping = true;
+  /** the motion this tab last put in the storage (restored, opened or saved), to tell another tab's from it */
+  private written: MotionDocument | null = null;
   private readonly off: () => void;
 
   constructor(
@@ -37,6 +39,7 @@ export class MotionKeeper {
   /** The saved motion to restore, and the recent list into the store; problems as a notice. */
   restore(): MotionDocument | null {
     const { current, recent, problems } = this.library.load();
+    this.written = current;
     this.store.setState({
       recent,
       ...(problems.length ? { notice: { tone: 'problem', text: problems.join('; ') } } : {}),
@@ -53,6 +56,7 @@ export class MotionKeeper {
     this.flush();
     const result = this.library.open(doc);
     this.keeping = result.ok;
+    if (result.ok) this.written = doc;
     if (!result.ok)
       return `This motion is not kept in this browser (${result.problem}): use Export in the motion menu to keep it.`;
     this.store.setState({ recent: this.library.load().recent });
@@ -80,8 +84,17 @@ export class MotionKeeper {
     this.timer = null;
     const { history, otherTab } = this.store.getState();
     if (history.present.length === 0 || !this.keeping || otherTab) return;
-    const result = this.library.save(this.current());
-    if (!result.ok) this.store.setState({ notice: { tone: 'problem', text: result.problem } });
+    const doc = this.current();
+    // another tab may have saved over this one's a moment ago, its storage event not here yet:
+    // saving now would lose its motion unseen, so this tab is told now instead
+    const stored = this.library.storedCurrent();
+    if (stored && this.written && !sameMotion(stored, this.written) && !sameMotion(stored, doc)) {
+      this.store.setState({ otherTab: stored });
+      return;
+    }
+    const result = this.library.save(doc);
+    if (result.ok) this.written = doc;
+    else this.store.setState({ notice: { tone: 'problem', text: result.problem } });
   }
 
   /**
@@ -113,8 +126,10 @@ export class MotionKeeper {
     const kept = this.library.remember(theirs);
     this.store.setState({ otherTab: null, recent: this.library.load().recent });
     if (!kept.ok) this.store.setState({ notice: { tone: 'problem', text: kept.problem } });
-    const saved = this.library.save(this.current());
-    if (!saved.ok) this.store.setState({ notice: { tone: 'problem', text: saved.problem } });
+    const doc = this.current();
+    const saved = this.library.save(doc);
+    if (saved.ok) this.written = doc;
+    else this.store.setState({ notice: { tone: 'problem', text: saved.problem } });
   }
 
   /** Takes the other tab's motion: this tab's goes to the recent list first; returns the one to open. */
