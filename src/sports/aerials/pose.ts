@@ -1,66 +1,16 @@
 /**
- * Aerial skiing poses in anatomical words and degrees, turned into the skier's joint coordinates,
- * and the poses the skier stands and rides the in-run in. Sign conventions are the diver's
- * (src/sports/diving/pose.ts): hip flexion turns the thigh forward (-x), knee flexion the shin back
- * (+x), waist and neck flexion bend forward (+x). Arms: `plane` is the plane the arm swings in
- * (-90 deg forward, 0 sideways, +90 backward), `elevation` its angle above horizontal (-90 down,
- * +90 overhead). The skier has no ankle to set: its shins are fixed square to the skis.
+ * Aerial skiing poses: the human's (../humanPose.ts, its words, degrees and sign conventions),
+ * and the poses the skier stands and rides the in-run in. The skier has no ankle to set: its
+ * shins are fixed square to the skis.
  */
 import type { PoseAngles } from '../../sim/character/build';
+import { humanPose, type ArmPose, type HumanPose } from '../humanPose';
 
-export interface ArmPose {
-  /** deg */
-  plane?: number;
-  /** deg */
-  elevation?: number;
-  /** deg, 0 straight */
-  elbow?: number;
-}
+export type { ArmPose } from '../humanPose';
+/** the skier sets no ankle: its shins are fixed square to the skis */
+export type SkierPose = HumanPose;
 
-export interface SkierPose {
-  /** deg of hip flexion (both hips) */
-  hip?: number;
-  /** deg of knee flexion */
-  knee?: number;
-  /** deg of waist flexion */
-  waist?: number;
-  /** waist twist, deg, + turns the chest to the skier's left */
-  waistTwist?: number;
-  /** sideways bend of the waist, deg, + towards the skier's left */
-  waistSide?: number;
-  /** deg of neck flexion */
-  neck?: number;
-  arms?: ArmPose;
-  armL?: ArmPose;
-  armR?: ArmPose;
-}
-
-const rad = Math.PI / 180;
-
-export function skierPose(p: SkierPose): PoseAngles {
-  const out: Record<string, number> = {};
-  const set = (name: string, deg: number | undefined, scale = 1) => {
-    if (deg !== undefined) out[name] = deg * rad * scale;
-  };
-  for (const s of ['L', 'R']) {
-    set(`hip${s}.x`, p.hip, -1);
-    set(`hip${s}.z`, p.hip === undefined ? undefined : 0);
-    set(`hip${s}.y`, p.hip === undefined ? undefined : 0);
-    set(`knee${s}.x`, p.knee);
-    const arm = { ...p.arms, ...(s === 'L' ? p.armL : p.armR) };
-    set(`shoulder${s}.y`, arm.plane);
-    set(`shoulder${s}.z`, arm.elevation);
-    set(`elbow${s}.y`, arm.elbow, -1);
-    set(`elbow${s}.x`, arm.elbow === undefined ? undefined : 0);
-  }
-  set('waist.x', p.waist);
-  set('waist.y', p.waistTwist);
-  set('waist.z', p.waistSide);
-  set('neck.x', p.neck);
-  set('neck.y', p.neck === undefined ? undefined : 0);
-  set('neck.z', p.neck === undefined ? undefined : 0);
-  return out;
-}
+export const skierPose = (p: SkierPose): PoseAngles => humanPose(p);
 
 /** Arms hanging by the sides, a little forward: standing. */
 export const ARMS_DOWN: ArmPose = { plane: -90, elevation: -75, elbow: 10 };
