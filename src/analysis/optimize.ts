@@ -12,7 +12,7 @@
  */
 import { STEP } from '../sim/world';
 import { MAX_MOTION_SECONDS } from '../motion/document';
-import { stepOf } from '../sports/diving/simulateDive';
+import { stepOf } from '../sports/runEvents';
 import type { DiveEvent } from '../sports/diving/simulation';
 import { NO_ENTRY_COST, ENTRY_WINDOW_TOLERANCE } from '../sports/diving/engine';
 import type { SportSetting } from '../sports';

@@ -5,12 +5,11 @@
  */
 import type { MotionReport } from '../analysis/report';
 import { STEP } from '../sim/world';
+import { stepOf } from '../sports/runEvents';
 import { sportOf, type SportSetting } from '../sports';
 import type { EngineEvent, SportRun } from '../sports/engine';
 import { engineOf } from '../sports/engines';
 import { recordingFrames, type FrameChunk } from './frames';
-
-const stepOf = (t: number): number => Math.round(t / STEP);
 
 /** Index of the first event that differs in step, action or point; the shorter length if none. */
 export function firstChange(before: readonly EngineEvent[], after: readonly EngineEvent[]): number {

@@ -9,7 +9,8 @@ import type { Recording } from '../../src/sim/recording';
 import { analyzeTakeoff, FROM_FEET_SHARE, MAX_FORCE_BW } from '../../src/analysis/takeoff';
 import { simulateMotion } from '../../src/analysis/motionRun';
 import { parseMotion } from '../../src/motion/document';
-import { runEvents, simulateDive, stepOf } from '../../src/sports/diving/simulateDive';
+import { runEvents, simulateDive } from '../../src/sports/diving/simulateDive';
+import { stepOf } from '../../src/sports/runEvents';
 import { syntheticDive, steadyRotation } from './syntheticDive';
 
 const GROUPS = ['soles', 'shins', 'others'];

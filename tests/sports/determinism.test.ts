@@ -7,7 +7,8 @@ import { execFileSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import { parseMotionJson } from '../../src/motion/document';
 import { runHash, simulateMotion } from '../../src/analysis/motionRun';
-import { runEvents, stepOf } from '../../src/sports/diving/simulateDive';
+import { runEvents } from '../../src/sports/diving/simulateDive';
+import { stepOf } from '../../src/sports/runEvents';
 import type { DiveSimulation, SimulationSnapshot } from '../../src/sports/diving/simulation';
 
 const FILE = 'public/motions/diving/203c-10m.json';

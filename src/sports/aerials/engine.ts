@@ -4,7 +4,7 @@
  * runner does, judged by ./analysis.ts, with the thesis's landing cost (4.3.2) as the optimizer's
  * metric. Not registered in ENGINES yet: the app's sport chooser comes with that.
  */
-import { STEP } from '../../sim/world';
+import { runEventsUntil, stepOf } from '../runEvents';
 import type { Recording } from '../../sim/recording';
 import type { EngineEvent, SportEngine, SportSimulation } from '../engine';
 import { AERIALS_ACTION_BY_ID } from './actions';
@@ -34,7 +34,6 @@ export const MAX_DURATION = 60;
 /** rad (5 deg): the timing window holds the values whose cost is within its square of the best (diving's) */
 export const LANDING_WINDOW_TOLERANCE = (5 * Math.PI) / 180;
 
-const stepOf = (t: number): number => Math.round(t / STEP);
 const endStepFor = (events: readonly EngineEvent[], until?: number): number =>
   stepOf(Math.min(MAX_DURATION, until ?? events[events.length - 1].t + AFTER_LAST_EVENT));
 
@@ -55,11 +54,7 @@ const STOPS: Readonly<Record<Stop, (s: AerialsSimulation) => boolean>> = {
   measured: (s) => landingMeasured(s as unknown as SportSimulation),
 };
 
-/**
- * From the simulation's state, applies events[from...] at the start of the 1 ms step nearest each
- * one's time, keeping a snapshot just before each, until endStep or the stop; events after the
- * stop are not simulated to (diving's runEvents).
- */
+/** From the simulation's state to endStep or the stop (../runEvents.ts). */
 function runEvents(
   simulation: AerialsSimulation,
   events: readonly EngineEvent[],
@@ -68,16 +63,7 @@ function runEvents(
   endStep: number,
   stopWhen: Stop,
 ): void {
-  const stop = STOPS[stopWhen];
-  for (let i = from; i < events.length; i++) {
-    const at = stepOf(events[i].t);
-    if (at > endStep) break;
-    while (simulation.stepCount < at && !stop(simulation)) simulation.step();
-    if (simulation.stepCount < at) break;
-    snapshots[i] = simulation.snapshot();
-    simulation.apply(events[i].action, events[i].x, events[i].y);
-  }
-  while (simulation.stepCount < endStep && !stop(simulation)) simulation.step();
+  runEventsUntil(simulation, events, from, snapshots, endStep, STOPS[stopWhen]);
 }
 
 const createArena = ({ kicker }: AerialsEnvironment, start: EngineEvent): AerialsSimulation =>

@@ -3,7 +3,7 @@
  * the 1 ms step nearest its time, a snapshot is kept just before it, and the simulation runs until
  * the diver is under water (plus a margin) or the time cap.
  */
-import { STEP } from '../../sim/world';
+import { runEventsUntil, stepOf } from '../runEvents';
 import { DiveSimulation, type DiveEvent, type SimulationSnapshot } from './simulation';
 import type { PlatformHeight } from './environment';
 
@@ -22,8 +22,6 @@ export interface DiveRun {
   /** snapshots[i]: the state just before events[i] was applied */
   readonly snapshots: SimulationSnapshot[];
 }
-
-export const stepOf = (t: number): number => Math.round(t / STEP);
 
 /** Where a dive's simulation stops if the diver never reaches the water. */
 export const endStepFor = (events: readonly DiveEvent[], until?: number): number =>
@@ -52,11 +50,7 @@ const STOPS: Readonly<Record<StopWhen, (s: DiveSimulation) => boolean>> = {
   },
 };
 
-/**
- * Runs from the simulation's current state, applying events[from...] at their times, until
- * endStep or the stop condition. Events after the stop (the dive already over) are not simulated
- * to: they get no snapshot, and the run's snapshots are one per event applied.
- */
+/** Runs from the simulation's current state to endStep or the stop (../runEvents.ts). */
 export function runEvents(
   simulation: DiveSimulation,
   events: readonly DiveEvent[],
@@ -65,14 +59,5 @@ export function runEvents(
   endStep: number,
   stopWhen: StopWhen,
 ): void {
-  const stop = STOPS[stopWhen];
-  for (let i = from; i < events.length; i++) {
-    const at = stepOf(events[i].t);
-    if (at > endStep) break;
-    while (simulation.stepCount < at && !stop(simulation)) simulation.step();
-    if (simulation.stepCount < at) break;
-    snapshots[i] = simulation.snapshot();
-    simulation.apply(events[i].action, events[i].x, events[i].y);
-  }
-  while (simulation.stepCount < endStep && !stop(simulation)) simulation.step();
+  runEventsUntil(simulation, events, from, snapshots, endStep, STOPS[stopWhen]);
 }
