@@ -82,17 +82,29 @@ export async function waitForRecording(page: Page, timeout = 60_000): Promise<vo
   );
 }
 
-/** Waits until the motion on the timeline is the one saved in this browser's storage (the autosave). */
+/**
+ * Waits until the motion on the timeline is the one saved in this browser's storage (the autosave),
+ * with its trajectory hash once its recording is on screen: the save the recording brings is done
+ * too, so none is still pending.
+ */
 export async function waitForAutosave(page: Page, timeout = 30_000): Promise<void> {
   await page.waitForFunction(
     (key) => {
       const text = localStorage.getItem(key);
       if (!text) return false;
-      const saved = (JSON.parse(text) as { events?: Record<string, unknown>[] }).events ?? [];
-      const open = window.__ap!.offline().history.present as unknown as Record<string, unknown>[];
+      const doc = JSON.parse(text) as {
+        events?: Record<string, unknown>[];
+        meta?: { trajectoryHash?: string };
+      };
+      const saved = doc.events ?? [];
+      const o = window.__ap!.offline();
+      const open = o.history.present as unknown as Record<string, unknown>[];
+      const hash =
+        o.simulated === o.history.present ? window.__ap!.state().report?.trajectoryHash : undefined;
       return (
         saved.length === open.length &&
-        saved.every((e, i) => ['t', 'action', 'x', 'y'].every((k) => e[k] === open[i][k]))
+        saved.every((e, i) => ['t', 'action', 'x', 'y'].every((k) => e[k] === open[i][k])) &&
+        (!hash || doc.meta?.trajectoryHash === hash)
       );
     },
     MOTION_STORAGE_KEYS.current,
