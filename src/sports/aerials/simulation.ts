@@ -19,8 +19,8 @@
  * area ends the jump.
  *
  * Moments (RecordedMoments, s): lastSupportContact, the last step a ski's base touched the in-run
- * or the kicker (up to the lip: the take-off); touchdown, the first touch of anything past the lip
- * after it (the landing area, or the table short of the knoll: a short landing is a landing too);
+ * or the kicker (up to the lip: the take-off); touchdown, the first touch of anything past the
+ * kicker's back face after it (the landing area, or the table short of the knoll: a short landing is a landing too);
  * landingAreaEnd, the skis past the end of the landing hill; gateOpened; and each part's first
  * touch of the snow anywhere (handsTouch, trunkTouch, headTouch, seatTouch: landing.ts
  * TOUCH_MOMENTS), from which a crash is named.
@@ -45,7 +45,7 @@ import type { Vec3Tuple } from '../../sim/rotation';
 import { PhysicsWorld, STEP, type StepHook } from '../../sim/world';
 import { AERIALS_ACTION_BY_ID, transitionProblem, type AerialsAction, type AerialsActionId } from './actions';
 import type { KickerSize } from './data/site';
-import { startDistance } from './data/site';
+import { KICKER_BACK_M, startDistance } from './data/site';
 import { SKIER_BALANCE } from './landmarks';
 import { TOUCH_MOMENTS, type TouchingPart } from './landing';
 import { placeSkier } from './placement';
@@ -186,7 +186,10 @@ class Course implements StepHook {
         const key = TOUCH_MOMENTS[part];
         if (m[key] === null) m[key] = time;
       }
-      if (m.touchdown === null && m.lastSupportContact !== null && z > site.lip.z + 1e-6) m.touchdown = time;
+      // the kicker's back face is not a landing: a ski's tail scraping the lip's edge as it leaves
+      // touches it just past the lip
+      if (m.touchdown === null && m.lastSupportContact !== null && z > site.lip.z + KICKER_BACK_M)
+        m.touchdown = time;
     }
     if (onKicker) m.lastSupportContact = time;
     this.state.airborne = !any;

@@ -44,10 +44,10 @@ describe.each(KICKER_SIZES)('the %s lane', (kicker) => {
     expect(site.landingArea.toZ).toBeCloseTo(landing.end[0], 12);
   });
 
-  it("rides one arc from the table to D's angle and a ski-long straight at it, as high as Table 5.1's segments", () => {
+  it("rides one arc from the table to D's angle and a short straight at it, as high as Table 5.1's segments", () => {
     const { radius, height } = kickerProfile(kicker);
-    // the radius the height, the angle and a 1.5 m straight leave (data/site.ts KICKER_LIP_STRAIGHT_M)
-    expect(radius).toBeCloseTo(kicker === 'small' ? 3.475 : 3.219, 3);
+    // the radius the height, the angle and a 0.3 m straight leave (data/site.ts KICKER_LIP_STRAIGHT_M)
+    expect(radius).toBeCloseTo(kicker === 'small' ? 6.048 : 5.524, 3);
     expect(site.kickerHeight).toBeCloseTo(height, 9);
     const toLip = pieces.slice(site.chain.indexOf('table'), site.chain.indexOf('kicker back'));
     expect(toLip.map((p) => p.name)).toEqual(['table', 'kicker transition', 'kicker lip']);

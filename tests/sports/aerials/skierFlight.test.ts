@@ -41,9 +41,10 @@ describe('the skier in flight, without drag', () => {
       worstV = Math.max(worstV, c.v.vsub(expected).length());
     }
     expect(s.time - t0).toBeGreaterThan(1);
-    // measured over 1.2 s: L0 30.8 N m s, its drift 3.5e-13 N m s; the COM's velocity within
+    // measured over 1.2 s: L0 2.07 N m s (the in-run crouch leaves the 6 m arc turning slowly; on
+    // the old 3.5 m arc it left with 30.8), its drift 1.9e-13 N m s; the COM's velocity within
     // 9e-14 m/s of the parabola's
-    expect(L0.length()).toBeGreaterThan(10);
+    expect(L0.length()).toBeGreaterThan(1);
     expect(worstL / L0.length()).toBeLessThan(1e-9);
     expect(worstV).toBeLessThan(1e-9);
   });

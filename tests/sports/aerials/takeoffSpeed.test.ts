@@ -22,19 +22,23 @@ function takeoff(
   kicker: KickerSize,
   distanceDown: number,
   thesis = false,
-): { kmh: number; angleDeg: number; peakBw: number; liftOffs: number } {
+): { kmh: number; angleDeg: number; peakBw: number; bounces: number } {
   const site = thesis ? buildSite(kicker, [THESIS_SNOW, THESIS_SNOW]) : buildSite(kicker);
   const s = slider(site.chain, SLED, SKIER_MASS, thesis ? 0 : dragArea('standing'));
   placeOnSurface(s, site.startPoint(distanceDown), SLED[1] / 2, 0);
   let kmh = 0;
   let angleDeg = 0;
-  // the normal load on the kicker, 8 ms means in body weights, and how often the runner left it
+  // the normal load on the kicker, 8 ms means in body weights, and how often the runner came down
+  // on it again after leaving it before the lip's straight (at the lip the box's tail may scrape
+  // the edge as it tips off: that is the take-off)
   const kickerFrom = site.chain.pieces[site.chain.indexOf('kicker transition')].start[0];
+  const lipStraightFrom = site.chain.pieces[site.chain.indexOf('kicker lip')].start[0];
   let window = 0;
   let steps = 0;
   let peakBw = 0;
-  let liftOffs = 0;
+  let bounces = 0;
   let touching = false;
+  let left = false;
   // the run to the lip is under 8 s from the top
   for (let i = 0; i < 10_000 && s.body.position.z < site.lip.z + 3; i++) {
     s.physics.step();
@@ -46,7 +50,11 @@ function takeoff(
         window = steps = 0;
       }
       const now = s.physics.world.contacts.length > 0;
-      if (touching && !now) liftOffs++;
+      if (touching && !now) left = true;
+      if (left && now && s.body.position.z < lipStraightFrom) {
+        bounces++;
+        left = false;
+      }
       touching = now;
     }
     if (s.physics.world.contacts.length > 0) {
@@ -56,26 +64,25 @@ function takeoff(
     }
   }
   expect(s.body.position.z).toBeGreaterThan(site.lip.z + 3);
-  return { kmh, angleDeg, peakBw, liftOffs };
+  return { kmh, angleDeg, peakBw, bounces };
 }
 
 describe.each(KICKER_SIZES)('the %s kicker', (kicker) => {
-  // measured, km/h (small / big) on the segment-reading kicker, with the single's start at 39 m:
-  // single 39.9 / 39.0, double 48.7 / 48.0, triple 62.8 / 62.0 (the start positions are now the
-  // skier's, skierTakeoff.test.ts; the sled still takes off within each class)
+  // measured, km/h (small / big): single 36.8 / 35.8, double 49.2 / 48.4, triple 63.4 / 63.1 (the
+  // start positions are the skier's, skierTakeoff.test.ts; the sled takes off within each class)
   it.each(START_POSITIONS)('the $name start ($distanceDownM m down) takes off in its class', (start) => {
-    const { kmh, angleDeg, peakBw, liftOffs } = takeoff(kicker, start.distanceDownM);
+    const { kmh, angleDeg, peakBw, bounces } = takeoff(kicker, start.distanceDownM);
     expect(kmh).toBeGreaterThanOrEqual(start.speedKmh[0]);
     expect(kmh).toBeLessThanOrEqual(start.speedKmh[1]);
     // it leaves along the lip (50 / 55 deg), not thrown off before it
     const lip = buildSite(kicker).lip.angleDeg;
     expect(Math.abs(angleDeg - lip)).toBeLessThan(2);
-    // the rigid runner rides the one-arc kicker without leaving it (on the segment reading's
-    // fillets it lifted off 1-6 times and slammed the lip's edge at 40-85 body weights); its load
-    // is the arc's, m (v^2 / R + g cos): measured (8 ms means, small / big) single 6.5 / 7.1, double
-    // 9.4 / 10.1, triple 13.7 / 14.8 body weights, the most a 3.2-3.5 m radius allows at these
-    // speeds, and far above a human's few g
-    expect(liftOffs).toBe(0);
+    // the rigid runner rides the one-arc kicker without bouncing (on the segment reading's fillets
+    // it lifted off 1-6 times and slammed the lip's edge at 40-85 body weights); measured (8 ms
+    // means, small / big) single 7.9 / 9.7, double 13.3 / 12.0, triple 15.6 / 15.6 body weights:
+    // a rigid 1.5 m box meeting the arc (its tail still on the table as its nose turns up), where
+    // the skier's legs carry 4-5 (skierTakeoff.test.ts)
+    expect(bounces).toBe(0);
     expect(peakBw).toBeGreaterThan(5);
     expect(peakBw).toBeLessThan(16);
   });

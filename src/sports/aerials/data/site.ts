@@ -55,8 +55,7 @@ export type KickerSize = keyof typeof KICKERS;
 export const KICKER_SIZES = Object.keys(KICKERS) as KickerSize[];
 
 /**
- * m: the straight the ridden kicker keeps at the lip's angle [C], a ski's length (A.3's ski is
- * 1.50 m), so a ski leaves the lip lying on a straight, not bridging a bend.
+ * m: the straight the ridden kicker keeps at the lip's angle [C].
  *
  * The ridden kicker departs from Table 5.1's segment reading. Read as four straights G-F-E-D
  * joined by tangent arcs, it turns 20 deg in its last metre (arcs of 2.8 / 2.6 m) and keeps 0.5 m
@@ -66,13 +65,18 @@ export const KICKER_SIZES = Object.keys(KICKERS) as KickerSize[];
  * jump, the take-off angle (D: 50 / 55 deg) and the lip's height above the table (the segments'
  * rise, sum of length x sin(slope): 2.39 / 2.60 m), and is the simplest profile a rigid ski can
  * follow: from the table one arc of constant radius R turning to the lip's angle, then this
- * straight. Its height is R (1 - cos D) + L sin D, so R = (H - L sin D) / (1 - cos D): 3.47 m
- * small, 3.22 m big, the largest radius the height, angle and a ski-long straight allow (a shorter
- * straight buys a larger radius; the thesis's own fillets were under 3 m). Table 5.1's G, F and E
- * slopes are not ridden; they give the height. The normal load on this arc, measured on the skier
- * (tests/sports/aerials/kicker.test.ts), is what the in-run's speed and this radius make it.
+ * straight. Its height is R (1 - cos D) + L sin D, so R = (H - L sin D) / (1 - cos D).
+ *
+ * The straight's length sets the radius, and the radius the load: the load on the arc is about
+ * v^2 / R + g cos(slope), 13.5 m/s on the table for the single's start. A ski-long straight
+ * (1.5 m) leaves arcs of 3.47 / 3.22 m; on them the skier's skis carried 7-18 body weights (8 ms
+ * means) and its hips and waist, at the strength of a human's (skier.ts STRENGTH), folded under
+ * it: the chest fell onto the thighs before the lip. A 0.3 m straight leaves 6.05 / 5.53 m; the
+ * skier rides them with its trunk stacked over its skis at 4-5 body weights (a few g: what legs
+ * held nearly straight carry through the skeleton), and the ski, 1.5 m on a 6 m arc, bridges a
+ * 4.6 cm sag under its middle, which its two ends ride.
  */
-export const KICKER_LIP_STRAIGHT_M = 1.5;
+export const KICKER_LIP_STRAIGHT_M = 0.3;
 
 /** m: horizontal distance from the lip to the kicker's back foot on the table (its back face is not ridden) [C] */
 export const KICKER_BACK_M = 1;
