@@ -10,7 +10,7 @@ import { updateBallRows } from '../joints/ball';
 import { updateUniversalRows } from '../joints/universal';
 import { updateHingeRows } from '../joints/hinge';
 import { composeRotation, type Axis, type Vec3Tuple } from '../rotation';
-import type { CharacterTable, JointSpec, LinkSpec, MassPart, Phase } from './table';
+import type { CharacterTable, DofSpec, LinkSpec, MassPart, Phase } from './table';
 import { isPrincipal, principalFrame, weldedMass, type InertiaTensor } from './massProperties';
 
 /** Collision groups: the character touches only the environment, never itself (thesis 5.1). */
@@ -208,7 +208,7 @@ export function buildCharacter(table: CharacterTable, h: number): Character {
         h,
         parent.frame?.conjugate() ?? null,
         child.frame?.conjugate() ?? null,
-        jointRange(spec.dofs, right),
+        spec.dofs.map((d) => dofRange(d, right)),
       );
       joints.push(joint);
       spec.dofs.forEach((d, index) => {
@@ -239,12 +239,11 @@ export function buildCharacter(table: CharacterTable, h: number): Character {
 }
 
 /** Joint coordinates by dof name ("hipL.x"), anatomical: the same number bends both sides alike (rad). */
-/** A hinge's range in joint coordinates (the dof's sign turns the anatomical range round), or null. */
-function jointRange(dofs: JointSpec['dofs'], right: boolean): readonly [number, number] | null {
-  const range = dofs.length === 1 ? dofs[0].range : undefined;
-  if (!range) return null;
-  const sign = right && dofs[0].axis !== 'x' ? -1 : 1;
-  const [a, b] = [sign * range[0], sign * range[1]];
+/** A dof's range in joint coordinates (the dof's sign turns the anatomical range round), or null. */
+function dofRange(dof: DofSpec, right: boolean): readonly [number, number] | null {
+  if (!dof.range) return null;
+  const sign = right && dof.axis !== 'x' ? -1 : 1;
+  const [a, b] = [sign * dof.range[0], sign * dof.range[1]];
   return [Math.min(a, b), Math.max(a, b)];
 }
 

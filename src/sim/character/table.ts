@@ -73,8 +73,9 @@ export interface DofSpec {
    */
   readonly maxSpeed?: number;
   /**
-   * rad, anatomical (the pose's sign): the range the joint's bones allow (a knee does not bend
-   * backward), held by one-sided rows (src/sim/joints/joint.ts JointLimit); hinges only; none if absent
+   * rad, in the joint's coordinates (left side; the right's are mirrored as its angles are): the
+   * range the joint's bones and tissue allow (a knee does not bend backward, a hip folds so far),
+   * held by one-sided rows (src/sim/joints/joint.ts JointLimit); none if absent
    */
   readonly range?: readonly [min: number, max: number];
 }

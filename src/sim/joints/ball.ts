@@ -22,5 +22,6 @@ export function updateBallRows(joint: Joint): void {
     row.setAxisVec(a);
     row.g = component(e, axis);
     joint.angles[i] = joint.targets[i] + row.g;
+    joint.limits[i]?.update(joint.angles[i], a, joint.h);
   }
 }

@@ -22,7 +22,7 @@ export function updateHingeRows(joint: Joint): void {
   const row = joint.pdRows[0];
   row.setAxisVec(uWorld);
   row.g = wrapAngle(angle - joint.targets[0]);
-  joint.limit?.update(angle, uWorld, joint.h);
+  joint.limits[0]?.update(angle, uWorld, joint.h);
 
   for (let i = 0; i < 2; i++) {
     qc.vmult(UNIT[i === 0 ? v : w], other);

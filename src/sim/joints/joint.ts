@@ -19,7 +19,7 @@ export const KIND_BY_DOF_COUNT: Readonly<Record<number, JointKind>> = {
 };
 
 /**
- * N m/rad and N m s/rad: the stop at the end of a hinge's range, a stiff damped spring (the
+ * N m/rad and N m s/rad: the stop at the end of a dof's range, a stiff damped spring (the
  * ligaments and bone of a knee at full extension) as a one-sided implicit PD row on the violation
  * g = angle - limit (physics notes 5 and 6): in the solve only while the angle is past the limit,
  * and only pushing it back (its impulse bounded by 0 on the other side). A hard row (no softness)
@@ -30,7 +30,7 @@ export const KIND_BY_DOF_COUNT: Readonly<Record<number, JointKind>> = {
 export const LIMIT_STIFFNESS = 2e4;
 export const LIMIT_DAMPING = 200;
 
-/** A hinge's range in joint coordinates (rad) and the one-sided row that holds it. */
+/** A dof's range in joint coordinates (rad) and the one-sided row that holds it. */
 export class JointLimit {
   readonly row: AngularRow;
   constructor(
@@ -109,8 +109,8 @@ export class Joint extends Constraint {
     h: number,
     parentFrame: Quaternion | null = null,
     childFrame: Quaternion | null = null,
-    /** a hinge's range in joint coordinates (rad), or null */
-    range: readonly [number, number] | null = null,
+    /** per dof, its range in joint coordinates (rad), or null */
+    ranges: readonly (readonly [number, number] | null)[] = [],
   ) {
     super(parent, child, { collideConnected: false, wakeUpBodies: false });
     this.parent = parent;
@@ -134,13 +134,16 @@ export class Joint extends Constraint {
     this.angles = new Float64Array(dofAxes.length);
     this.targetRotation = new ComposedRotation(dofAxes);
     this.equations.push(...this.point.rows, ...this.pdRows, ...this.lockRows);
-    if (range !== null && dofAxes.length !== 1) throw new Error(`joint ${name}: a range on a hinge only`);
-    this.limit = range === null ? null : new JointLimit(parent, child, range[0], range[1]);
-    if (this.limit) this.equations.push(this.limit.row);
+    if (ranges.length > dofAxes.length) throw new Error(`joint ${name}: more ranges than dofs`);
+    this.limits = dofAxes.map((_, i) => {
+      const range = ranges[i] ?? null;
+      return range === null ? null : new JointLimit(parent, child, range[0], range[1]);
+    });
+    for (const limit of this.limits) if (limit) this.equations.push(limit.row);
   }
 
-  /** the hinge's range and its row, or null */
-  readonly limit: JointLimit | null;
+  /** per dof, its range and the row that holds it, or null */
+  readonly limits: readonly (JointLimit | null)[];
 
   /** The parent's table frame in the world: its body's quaternion itself when the frames agree. */
   parentOrientation(): Quaternion {

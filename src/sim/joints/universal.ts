@@ -30,9 +30,11 @@ export function updateUniversalRows(joint: Joint): void {
   const rowA = joint.pdRows[0];
   rowA.setAxisVec(uWorld);
   rowA.g = wrapAngle(angleA - joint.targets[0]);
+  joint.limits[0]?.update(angleA, uWorld, joint.h);
   const rowB = joint.pdRows[1];
   rowB.setAxisVec(vWorld);
   rowB.g = wrapAngle(angleB - joint.targets[1]);
+  joint.limits[1]?.update(angleB, vWorld, joint.h);
 
   const lock = joint.lockRows[0];
   vWorld.cross(uWorld, tmp);

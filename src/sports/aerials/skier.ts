@@ -76,6 +76,20 @@ const SPEED = { hip: 24, knee: 28 } as const;
  * 150 deg, a deep squat's.
  */
 const KNEE_RANGE = [0, (150 * Math.PI) / 180] as const;
+/**
+ * rad, joint coordinates (hip.x is minus the flexion, humanPose.ts): the hip folds to 140 deg and
+ * extends to 20. Roaas and Andersson (1982) measured about 120 deg of flexion and 10 of extension
+ * in ordinary men; an aerialist's pike folds further (the pike action asks 120), and the end of
+ * the range is passive tissue, past the active. Without a range the kicker's load folded a hip to
+ * 178 deg, the thigh through the belly.
+ */
+const HIP_RANGE = [(-140 * Math.PI) / 180, (20 * Math.PI) / 180] as const;
+/**
+ * rad: the trunk (the lumbar spine, the waist's joint) bends 60 deg forward and 35 back, about the
+ * adult lumbar spine's ranges (Troke et al. 2005 give flexion falling from about 70 to 40 deg and
+ * extension from about 30 to 20 deg with age); without a range the kicker's load bent it 167 deg.
+ */
+const WAIST_RANGE = [(-35 * Math.PI) / 180, (60 * Math.PI) / 180] as const;
 
 const dof = (
   key: string,
@@ -218,7 +232,7 @@ export const SKIER: CharacterTable = {
       sided: true,
       location: [0.086, 0, 0.025],
       dofs: [
-        dof('hip.x', 'x', { maxTorque: STRENGTH.hip, maxSpeed: SPEED.hip }),
+        dof('hip.x', 'x', { maxTorque: STRENGTH.hip, maxSpeed: SPEED.hip, range: HIP_RANGE }),
         dof('hip.z', 'z'),
         dof('hip.y', 'y'),
       ],
@@ -237,7 +251,11 @@ export const SKIER: CharacterTable = {
       child: 'chest',
       sided: false,
       location: [0, 0.114, 0.025],
-      dofs: [dof('waist.x', 'x', { maxTorque: STRENGTH.trunk }), dof('waist.z', 'z'), dof('waist.y', 'y')],
+      dofs: [
+        dof('waist.x', 'x', { maxTorque: STRENGTH.trunk, range: WAIST_RANGE }),
+        dof('waist.z', 'z'),
+        dof('waist.y', 'y'),
+      ],
     },
     {
       name: 'neck',

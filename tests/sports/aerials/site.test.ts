@@ -17,6 +17,7 @@ import {
   KICKER_SIZES,
   KICKERS,
   LANDING,
+  LIP_TO_KNOLL_M,
 } from '../../../src/sports/aerials/data/site';
 import { CHOPPED, GROOMED } from '../../../src/sports/aerials/snow';
 
@@ -32,7 +33,7 @@ describe.each(KICKER_SIZES)('the %s lane', (kicker) => {
     expect(site.inrunTop.y).toBeCloseTo(30.281, 3);
     expect(site.kickerHeight).toBeCloseTo(kicker === 'small' ? 2.39 : 2.601, 3);
     expect(site.lip.angleDeg).toBe(KICKERS[kicker].segments[3][0]);
-    expect(site.lip.z).toBeCloseTo(-4, 12);
+    expect(site.lip.z).toBeCloseTo(-LIP_TO_KNOLL_M, 12);
     expect(site.tableHeight).toBe(0);
     const inrun = pieces[site.chain.indexOf('in-run')];
     expect(inrun.length).toBe(INRUN.lengthM);

@@ -46,9 +46,8 @@ describe('a straight jump from the small kicker', () => {
     expect(s.finished).toBe(true);
   });
 
-  // measured: it leaves at 39.1 km/h, flies 2.51 s, its COM 6.0 m above the table at the top,
-  // turning forward (read as fP: the waist folds on the kicker, see skierTakeoff.test.ts) and
-  // crashes: "fell on the side", the trunk on the snow at 8.70 s, 80 deg RMS landing error
+  // measured: it leaves at 39.2 km/h, flies 2.13 s, its COM 6.9 m above the table at the top,
+  // and crashes: "hand drag", the hands on the snow at 8.35 s
   it('says whether it landed, or names the crash', () => {
     if (report.landed) {
       expect(report.crash).toBeNull();

@@ -80,8 +80,17 @@ export const KICKER_LIP_STRAIGHT_M = 0.3;
 
 /** m: horizontal distance from the lip to the kicker's back foot on the table (its back face is not ridden) [C] */
 export const KICKER_BACK_M = 1;
-/** m: horizontal distance from the lip to the knoll's start [C], between the 4-8 m landing distances of yumping [W] */
-export const LIP_TO_KNOLL_M = 4;
+/**
+ * m: horizontal distance from the lip to the knoll's start [C]. A skier leaving the small kicker
+ * at the single's speed (38 km/h, 50 deg) comes down through the table's height some 12 m past the
+ * lip, falling at 55-60 deg. With the knoll 4 m out (the first choice, inside yumping's 4-8 m of
+ * landing distance [W]) the skier flew past it and met the 37 deg hill 14 m further down, falling
+ * at 66 deg: 8.8 m/s into the snow, what a 4 m drop onto flat ground gives, which no legs absorb
+ * (the skier sat down or fell every time). At 10 m the single lands 3-4 m past the knoll's start,
+ * yumping's "about 4 m" for a small kicker [W], at 3.6-5.2 m/s into the snow; the doubles and
+ * triples fly further down the hill and land harder, as they do.
+ */
+export const LIP_TO_KNOLL_M = 10;
 /** m: knoll radius [C]; FIS's value not found */
 export const KNOLL_RADIUS_M = 5;
 /** landing hill: 37 +/- 1 deg [S FIS wiki], 25-30 m [S Wikipedia] */
