@@ -25,18 +25,16 @@ export const ARMS_UP: ArmPose = { plane: -90, elevation: 80, elbow: 0 };
  */
 export const SKIER_POSES = {
   /**
-   * standing on the skis, knees a little bent, arms down. With the shins square to the skis (the
-   * ankles fixed at the table's angle, no boot forward lean) the COM is over the middle of the
-   * boots only with the trunk leaned forward: 35 deg of hip flexion, where the balance settles it
-   * on flat snow (34.8 deg; without it the pose's 20 deg left the COM 4.6 cm behind the boots).
+   * standing on the skis, knees a little bent, arms down. The shins lean forward in the boots
+   * (skier.ts BOOT_FORWARD_LEAN_DEG), so 15 deg of knee bend leaves the thighs upright, and the
+   * COM is over the middle of the boots with the trunk leaned 30 deg forward at the hips (0.1 cm
+   * ahead, placed; the balance holds it there).
    */
-  standing: { hip: 35, knee: 8, waist: 5, neck: 0, arms: ARMS_DOWN },
+  standing: { hip: 30, knee: 15, waist: 5, neck: 0, arms: ARMS_DOWN },
   /**
-   * the in-run's crouch: knees bent 20 deg, trunk forward over them, arms reaching forward; 59 deg
-   * of hip flexion is where the balance settles it on flat snow. A deeper crouch carries the hips
-   * back further than the trunk can bring the COM forward: at 30 deg of knee the hips reached the
-   * balance's limit (20 deg past the pose) with the trunk nearly level and the COM still 3 cm
-   * behind the boots.
+   * the in-run's crouch: knees bent 30 deg, trunk forward over them, arms reaching forward; the
+   * COM over the boots' middle at 60 deg of hip flexion (0.2 cm ahead, placed). Each 5 deg more of
+   * knee carries the hips back some 4 cm, which the trunk must bring forward again.
    */
-  inrun: { hip: 59, knee: 20, waist: 15, neck: -15, arms: ARMS_FORWARD },
+  inrun: { hip: 60, knee: 30, waist: 15, neck: -15, arms: ARMS_FORWARD },
 } as const satisfies Record<string, SkierPose>;

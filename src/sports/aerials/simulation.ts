@@ -51,7 +51,7 @@ import { TOUCH_MOMENTS, type TouchingPart } from './landing';
 import { placeSkier } from './placement';
 import { skierPose } from './pose';
 import { addSite, bodyFriction, buildSite, skiFriction, type AerialSite, type SiteInWorld } from './site';
-import { BOOT_CENTER, SKI_BASE, SKI_CENTER, SKI_HALF, SKIER } from './skier';
+import { BOOT_CENTER, LEG_BOXES, SKI_BASE, SKI_CENTER, SKI_HALF, SKIER } from './skier';
 import { AIR_DENSITY, dragArea } from './snow';
 
 /** steps between recorded frames: 8 ms, 125 frames per second (diving's) */
@@ -71,11 +71,6 @@ const BAR_HALF = new Vec3(0.3, 0.03, 0.02);
 const BAR_GAP = 0.001;
 /** m: the boot's length ahead of its centre (skier.ts BOOT_HALF z) */
 const BOOT_TOE = 0.125;
-/** m: the shin's and the boot's boxes in the welded leg (skier.ts LEG_SHAPES), table frame, left */
-const LEG_BOXES: readonly { center: Vec3Tuple; half: Vec3Tuple }[] = [
-  { center: [0.086, -0.66, 0.025], half: [0.055, 0.18, 0.055] },
-  { center: BOOT_CENTER, half: [0.057, 0.0495, 0.125] },
-];
 
 /** What touches the snow, by link, for the crash words (landing.ts TouchingPart). */
 const PART_OF_LINK: Readonly<Record<string, Exclude<TouchingPart, 'skis'>>> = {
@@ -323,7 +318,7 @@ export class AerialsSimulation {
           halfLength: SKI_HALF[2],
         };
         partOfEntry[contact.addRunner(body, face)] = 'skis';
-        const legPoints = LEG_BOXES.flatMap(({ center, half }) => {
+        const legPoints = LEG_BOXES.flatMap(({ center, halfExtents: half }) => {
           const out: Vec3[] = [];
           for (const sx of [-1, 1])
             for (const sy of [-1, 1])

@@ -13,9 +13,10 @@
  *   fixed, shin and foot-with-boot-and-ski are one rigid body per leg, as section 5.4 says ("we
  *   unite the lower leg, foot and ski into one rigid body segment"); the simulation has 11 bodies
  *   for those 13 segments. SKIER_SEGMENTS names them.
- * - The welded body is summed with its parts where the table puts them (the ankle at its reference
- *   angle: the shin square to the ski, no boot forward lean), so its tensor has a y-z product and it
- *   is simulated in its rotated principal frame (src/sim/character/massProperties.ts).
+ * - The welded body is summed with its parts where the table puts them, the shin turned forward
+ *   about the knee by the boot's forward lean (BOOT_FORWARD_LEAN_DEG) and the boot and ski moved
+ *   with the ankle, so its tensor has a y-z product and it is simulated in its rotated principal
+ *   frame (src/sim/character/massProperties.ts).
  * - The ski's own inertia (0.3376, 0.3394, 0.0020) is that of a uniform box 1.50 m long, 0.113 m
  *   wide and 0.026 m thick (m (b^2 + c^2) / 12 per axis, solved for the three sides); the boot's
  *   (0.0141, 0.0147, 0.0044) that of a box 0.25 m long, 0.114 m wide, 0.099 m tall. The shapes use
@@ -109,20 +110,75 @@ const diverLink = (name: string): LinkSpec => {
   return link;
 };
 
-/** Table A.3's pieces of the welded leg, left side (the shin is A.1's: "as the diver"). */
+/**
+ * deg: the boot's forward lean, the shin's tilt forward from square to the ski with the ankle held
+ * in the boot. Alpine and freestyle ski boots are built with some 12-17 deg of it (manufacturers'
+ * specifications; most adjust within that), and a skier flexes them further. With the shins square
+ * to the skis, every degree of knee bend carried the hips back behind the boots: the skier could
+ * absorb a landing only by folding its trunk down over its knees, and sat down or put its hands in
+ * the snow.
+ */
+export const BOOT_FORWARD_LEAN_DEG = 15;
+const LEAN = (BOOT_FORWARD_LEAN_DEG * Math.PI) / 180;
+/** m: the knee (A.4) and the diver's ankle height (A.2), table frame */
+const KNEE: Vec3Tuple = [0.086, -0.475, 0.025];
+const ANKLE_Y = -0.85;
+/** m: the boot and ski move with the ankle as the shin leans: back, and a little up */
+const ANKLE_SHIFT: Vec3Tuple = [
+  0,
+  (KNEE[1] - ANKLE_Y) * (1 - Math.cos(LEAN)),
+  -(KNEE[1] - ANKLE_Y) * Math.sin(LEAN),
+];
+const belowAnkle = (p: Vec3Tuple): Vec3Tuple => [p[0], p[1] + ANKLE_SHIFT[1], p[2] + ANKLE_SHIFT[2]];
+/** A point of the square shin, turned forward about the knee by the lean (about +x). */
+const onLeanedShin = (p: Vec3Tuple): Vec3Tuple => {
+  const [dy, dz] = [p[1] - KNEE[1], p[2] - KNEE[2]];
+  return [
+    p[0],
+    KNEE[1] + dy * Math.cos(LEAN) - dz * Math.sin(LEAN),
+    KNEE[2] + dy * Math.sin(LEAN) + dz * Math.cos(LEAN),
+  ];
+};
+/** The diver's shin (A.1, "as the diver"): principal moments about its own axes, square to the ski. */
+const SHIN = {
+  mass: 4.16,
+  com: [0.086, -0.663, 0.025] as Vec3Tuple,
+  inertia: [0.0522, 0.0069, 0.0522] as Vec3Tuple,
+};
+/** The shin's tensor turned by the lean about x: R diag(a, b, c) R^T, its y-z entry s c (b - c). */
+const [sinL, cosL] = [Math.sin(LEAN), Math.cos(LEAN)];
+const LEANED_SHIN_INERTIA: Vec3Tuple = [
+  SHIN.inertia[0],
+  cosL * cosL * SHIN.inertia[1] + sinL * sinL * SHIN.inertia[2],
+  sinL * sinL * SHIN.inertia[1] + cosL * cosL * SHIN.inertia[2],
+];
+const LEANED_SHIN_PRODUCTS: Vec3Tuple = [0, 0, sinL * cosL * (SHIN.inertia[1] - SHIN.inertia[2])];
+
+/** Table A.3's pieces of the welded leg, left side, the shin leaned and the boot and ski under it. */
 export const SHIN_BOOT_SKI = [
-  { name: 'shin', mass: 4.16, com: [0.086, -0.663, 0.025], inertia: [0.0522, 0.0069, 0.0522] },
-  { name: 'foot with boot', mass: 2.34, com: [0.086, -0.891, 0.083], inertia: [0.0141, 0.0147, 0.0044] },
-  { name: 'ski', mass: 1.8, com: [0.086, -0.952, 0.094], inertia: [0.3376, 0.3394, 0.002] },
+  {
+    name: 'shin',
+    mass: SHIN.mass,
+    com: onLeanedShin(SHIN.com),
+    inertia: LEANED_SHIN_INERTIA,
+    products: LEANED_SHIN_PRODUCTS,
+  },
+  {
+    name: 'foot with boot',
+    mass: 2.34,
+    com: belowAnkle([0.086, -0.891, 0.083]),
+    inertia: [0.0141, 0.0147, 0.0044],
+  },
+  { name: 'ski', mass: 1.8, com: belowAnkle([0.086, -0.952, 0.094]), inertia: [0.3376, 0.3394, 0.002] },
 ] as const satisfies LinkSpec['parts'];
 
 /** m: the ski's box (from its inertia, see the header), centred on its centre of mass */
 export const SKI_HALF: Vec3Tuple = [0.0563, 0.013, 0.75];
-export const SKI_CENTER: Vec3Tuple = [0.086, -0.952, 0.094];
+export const SKI_CENTER: Vec3Tuple = SHIN_BOOT_SKI[2].com;
 /** m: the ski's running surface, table y */
 export const SKI_BASE = SKI_CENTER[1] - SKI_HALF[1];
 /** m: the boot's centre, the middle of the foot the balance keeps the centre of mass over (table frame) */
-export const BOOT_CENTER: Vec3Tuple = [0.086, -0.891, 0.083];
+export const BOOT_CENTER: Vec3Tuple = SHIN_BOOT_SKI[1].com;
 const BOOT_HALF: Vec3Tuple = [0.057, 0.0495, 0.125];
 
 /** m: radius of the spheres that carry the ski on the snow */
@@ -186,11 +242,20 @@ export const SKIER_SEGMENTS: Readonly<Record<string, string>> = {
   forearmR: 'forearmR',
 };
 
+/**
+ * The welded leg's boxes, table frame: the shin from the knee to the boot's top as two boxes along
+ * the leaned shin (a box's axes are the table's: two halves follow a 15 deg lean within 2.5 cm),
+ * and the boot. Their corners are where the leg itself touches the snow.
+ */
+export const LEG_BOXES: readonly { readonly center: Vec3Tuple; readonly halfExtents: Vec3Tuple }[] = [
+  { center: onLeanedShin([0.086, -0.57, 0.025]), halfExtents: [0.055, 0.09, 0.055] },
+  { center: onLeanedShin([0.086, -0.75, 0.025]), halfExtents: [0.055, 0.09, 0.055] },
+  { center: BOOT_CENTER, halfExtents: BOOT_HALF },
+];
+
 /** The welded leg's shapes in the order its body holds them (build.ts adds them in table order). */
 const LEG_SHAPES: readonly ShapeSpec[] = [
-  // the shin from the knee to the boot's top
-  { kind: 'box', center: [0.086, -0.66, 0.025], halfExtents: [0.055, 0.18, 0.055] },
-  { kind: 'box', center: BOOT_CENTER, halfExtents: BOOT_HALF },
+  ...LEG_BOXES.map((b): ShapeSpec => ({ kind: 'box', ...b })),
   ...skiShapes,
 ];
 
@@ -242,7 +307,7 @@ export const SKIER: CharacterTable = {
       parent: 'thigh',
       child: 'ski',
       sided: true,
-      location: [0.086, -0.475, 0.025],
+      location: KNEE,
       dofs: [dof('knee.x', 'x', { maxTorque: STRENGTH.knee, maxSpeed: SPEED.knee, range: KNEE_RANGE })],
     },
     {

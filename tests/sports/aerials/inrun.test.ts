@@ -35,15 +35,15 @@ describe('the skier released down the in-run', () => {
     expect(s.moments.gateOpened).toBe(1);
     expect(s.crashedAt).toBeNull();
     expect(worstRoll).toBeLessThan(2);
-    // measured: roll 0.26 deg, yaw 0.53 deg at the worst
+    // measured: roll 0.32 deg, yaw 0.26 deg at the worst
     expect(worstYaw).toBeLessThan(1);
     // on the 25 deg straight the trunk leans over the skis as the in-run crouch holds it (measured
-    // 46-58 deg from the snow's normal); through the transition to the table (30 m radius, 2.4
+    // 38-48 deg from the snow's normal); through the transition to the table (30 m radius, 2.4
     // body weights at the top start's 73 km/h) the hips and waist (300 N m each) give and the trunk
-    // folds forward to 128 deg (to 144 before the hips and waist had their ranges, skier.ts), with
+    // folds forward to 122 deg (to 144 before the hips and waist had their ranges, skier.ts), with
     // nothing but the skis touching: a known weakness
-    expect(pitch[0]).toBeGreaterThan(40);
-    expect(pitch[1]).toBeLessThan(65);
+    expect(pitch[0]).toBeGreaterThan(30);
+    expect(pitch[1]).toBeLessThan(60);
     expect(transitionPitch).toBeLessThan(135);
     expect(com(s).v.length() * 3.6).toBeGreaterThan(70);
   });

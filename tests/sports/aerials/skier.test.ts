@@ -13,6 +13,7 @@ import { DIVER } from '../../../src/sports/diving/diver';
 import {
   SKI_BASE,
   SKI_BASE_SHAPES,
+  SKI_CENTER,
   SKI_HALF,
   SKIER,
   SKIER_GAINS,
@@ -21,32 +22,54 @@ import {
 import { SKIER_BALANCE, SKIER_LANDMARKS } from '../../../src/sports/aerials/landmarks';
 import { SKIER_POSES, skierPose } from '../../../src/sports/aerials/pose';
 
-/** Table A.3, left leg, typed in again: [mass kg, com m, principal inertia kg m^2] */
+/** Table A.3, left leg, typed in again: [mass kg, com m, principal inertia kg m^2], the shin square to the ski */
 const A3: readonly (readonly [number, readonly number[], readonly number[]])[] = [
   [4.16, [0.086, -0.663, 0.025], [0.0522, 0.0069, 0.0522]], // shin (A.1, "as the diver")
   [2.34, [0.086, -0.891, 0.083], [0.0141, 0.0147, 0.0044]], // foot with boot
   [1.8, [0.086, -0.952, 0.094], [0.3376, 0.3394, 0.002]], // ski
 ];
+/** the boot's forward lean (15 deg), the knee (y -0.475) and the ankle (y -0.85) it turns the shin about */
+const LEAN = (15 * Math.PI) / 180;
+const KNEE_Y = -0.475;
+const SHIN_LENGTH = 0.375;
 
 /**
- * The sum by hand: m = 8.3 kg; the COM; and I = sum(I_p + m (|d|^2 E - d d^T)) with every part's
- * x offset from the COM zero (all at x = 0.086), so only the y-z product survives.
+ * The sum by hand, the shin leaned: its centre turned forward about the knee, its tensor R I R^T
+ * (a y-z entry of its own), the boot and ski moved with the ankle (back L sin, up L (1 - cos));
+ * then m = 8.3 kg, the COM, and I = sum(I_p + m (|d|^2 E - d d^T)) with every part's x offset
+ * from the COM zero (all at x = 0.086), so only the y-z product survives.
  */
 function byHand() {
-  const m = A3.reduce((s, [mi]) => s + mi, 0);
-  const y = A3.reduce((s, [mi, c]) => s + mi * c[1], 0) / m;
-  const z = A3.reduce((s, [mi, c]) => s + mi * c[2], 0) / m;
+  const [c, s] = [Math.cos(LEAN), Math.sin(LEAN)];
+  const parts = A3.map(([mi, com, I], k) => {
+    if (k === 0) {
+      const dy = com[1] - KNEE_Y;
+      const dz = com[2] - 0.025;
+      const leaned = [com[0], KNEE_Y + dy * c - dz * s, 0.025 + dy * s + dz * c];
+      return {
+        mi,
+        com: leaned,
+        I: [I[0], c * c * I[1] + s * s * I[2], s * s * I[1] + c * c * I[2]],
+        yz: s * c * (I[1] - I[2]),
+      };
+    }
+    const moved = [com[0], com[1] + SHIN_LENGTH * (1 - c), com[2] - SHIN_LENGTH * s];
+    return { mi, com: moved, I: [...I], yz: 0 };
+  });
+  const m = parts.reduce((sum, p) => sum + p.mi, 0);
+  const y = parts.reduce((sum, p) => sum + p.mi * p.com[1], 0) / m;
+  const z = parts.reduce((sum, p) => sum + p.mi * p.com[2], 0) / m;
   let xx = 0;
   let yy = 0;
   let zz = 0;
   let yz = 0;
-  for (const [mi, c, I] of A3) {
-    const dy = c[1] - y;
-    const dz = c[2] - z;
-    xx += I[0] + mi * (dy * dy + dz * dz);
-    yy += I[1] + mi * dz * dz;
-    zz += I[2] + mi * dy * dy;
-    yz += -mi * dy * dz;
+  for (const p of parts) {
+    const dy = p.com[1] - y;
+    const dz = p.com[2] - z;
+    xx += p.I[0] + p.mi * (dy * dy + dz * dz);
+    yy += p.I[1] + p.mi * dz * dz;
+    zz += p.I[2] + p.mi * dy * dy;
+    yz += p.yz - p.mi * dy * dz;
   }
   return { m, com: [0.086, y, z], I: [xx, yy, zz, 0, 0, yz] };
 }
@@ -64,13 +87,14 @@ describe('the skier (tables A.3, A.4)', () => {
 
   it('welds each lower leg, boot and ski into one body with the sum of their mass, centre of mass and tensor', () => {
     const expected = byHand();
-    // the numbers themselves, so a change of table shows here: 8.3 kg, y -0.78995 m, z 0.05632 m,
-    // and the tensor's y-z entry +0.0338 kg m^2 (the product of inertia sum(m dy dz) is -0.0338:
-    // the ski and boot lie below and ahead of the welded COM, the shin above and behind it)
+    // the numbers themselves, so a change of table shows here: 8.3 kg, y -0.78037 m, z -0.01648 m,
+    // and the tensor's y-z entry -0.0032 kg m^2 (with the shin square to the ski it was +0.0338:
+    // the ski and boot lay below and ahead of the welded COM, the shin above and behind it; the
+    // leaned shin is ahead of it above, and its own tensor's entry, -0.0113, adds the other way)
     expect(expected.m).toBeCloseTo(8.3, 12);
-    expect(expected.com[1]).toBeCloseTo(-0.7899542, 6);
-    expect(expected.com[2]).toBeCloseTo(0.0563157, 6);
-    expect(expected.I[5]).toBeCloseTo(0.0338, 4);
+    expect(expected.com[1]).toBeCloseTo(-0.78037, 5);
+    expect(expected.com[2]).toBeCloseTo(-0.016484, 5);
+    expect(expected.I[5]).toBeCloseTo(-0.00324, 5);
     for (const side of ['L', 'R'] as const) {
       const link = skier.linkByName.get(`ski${side}`)!;
       const mirror = side === 'L' ? 1 : -1;
@@ -178,8 +202,8 @@ describe('the skier (tables A.3, A.4)', () => {
         z.push(centre.z);
       }
       // from the tail to the tip, within the ski's length
-      expect(Math.min(...z)).toBeGreaterThan(0.094 - SKI_HALF[2]);
-      expect(Math.max(...z)).toBeLessThan(0.094 + SKI_HALF[2]);
+      expect(Math.min(...z)).toBeGreaterThan(SKI_CENTER[2] - SKI_HALF[2]);
+      expect(Math.max(...z)).toBeLessThan(SKI_CENTER[2] + SKI_HALF[2]);
       expect(Math.max(...z) - Math.min(...z)).toBeGreaterThan(1.4);
     }
   });

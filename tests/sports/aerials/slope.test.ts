@@ -18,16 +18,16 @@ describe('the skier held at the top of an in-run', () => {
       const w = watch(arena, 5, 2);
       expect(w.finite).toBe(true);
       // measured: the slope's pull meets the bar and sways the upper body forward in the first
-      // 0.3 s (2.8 cm at most at 20 deg, 3.1 cm at 25), then back (the hips lean it 5 deg less than
-      // on the flat, where the COM is over the boots perpendicular to the slope); in the last 2 s
-      // the COM moves 0.8-1.0 mm as the last of the sway dies away
+      // 0.3 s (2.1 cm at most at 20 deg, 2.5 cm at 25), then back (the hips lean it less than on
+      // the flat, where the COM is over the boots perpendicular to the slope); in the last 2 s the
+      // COM moves 1.1-1.4 mm as the last of the sway dies away
       expect(w.comDrift).toBeLessThan(0.05);
       expect(w.settledDrift).toBeLessThan(0.002);
       expect(w.separation).toBeLessThan(0.001);
       expect(w.worstRoll).toBeLessThan(0.5 * deg);
-      // the trunk (pelvis to head) 33-37 deg forward of the slope's normal all along: upright, not folded
-      expect(w.trunkPitch[0]).toBeGreaterThan(25 * deg);
-      expect(w.trunkPitch[1]).toBeLessThan(50 * deg);
+      // the trunk (pelvis to head) 19-25 deg forward of the slope's normal all along: upright, not folded
+      expect(w.trunkPitch[0]).toBeGreaterThan(12 * deg);
+      expect(w.trunkPitch[1]).toBeLessThan(35 * deg);
       // the skis stay on the snow and the bar, carrying at least the weight's component into the slope
       const weight = arena.character.totalMass * GRAVITY;
       expect(w.leastSupport).toBeGreaterThan(weight * Math.cos(slope * deg));
