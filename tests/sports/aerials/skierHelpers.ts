@@ -53,13 +53,17 @@ export function runUntil(
   return i;
 }
 
-/** s: the single's start reaches the table's middle at about 5.6 s and the lip at about 6.2 s */
-/** the straight jump of straightJump.test.ts: start (single), crouch, takeoff forward at 50 %, landing */
+/**
+ * The straight jump of straightJump.test.ts, found by a search over the actions' times and
+ * parameters (scratch/aerAuthor.ts): start (single), crouch, takeoff forward before the kicker
+ * (the trunk 4 deg forward, 80 % of the legs' strength), layout just after the lip, landing.
+ */
 export const STRAIGHT_JUMP = [
   { t: 0, action: 'start-small', x: 0, y: 0.3 },
   { t: 5.2, action: 'crouch-arms-up', x: 0, y: 0 },
-  { t: 5.6, action: 'takeoff-forward', x: 0.5, y: 0.5 },
-  { t: 6.7, action: 'landing', x: 0.4, y: 0.4 },
+  { t: 5.525, action: 'takeoff-forward', x: 0.5698, y: 0.7966 },
+  { t: 6.502, action: 'layout', x: 0.6143, y: 0.9477 },
+  { t: 7.8725, action: 'landing', x: 0.5162, y: 0.4771 },
 ];
 
 /** x of the start action for a distance down the in-run (site.ts startDistance inverted) */

@@ -1,24 +1,14 @@
 /**
  * A straight jump from the small kicker through the engine, as a motion document's events make it:
- * start (single), crouch on the table, takeoff forward at moderate strength before the kicker,
- * landing in the air. It leaves the lip, flies, touches down past it, and its report either says
- * it landed or names the crash; the verdict and the live reading say the same.
+ * start (single), crouch on the table, takeoff forward before the kicker, layout, landing in the
+ * air. It leaves the lip, flies, touches down past it and lands: only the skis on the snow to the
+ * end of the landing area, upright at the end; the verdict and the live reading say the same.
  */
 import { describe, expect, it } from 'vitest';
 import { AERIALS_ENGINE } from '../../../src/sports/aerials/engine';
 import { AERIALS } from '../../../src/sports/aerials';
 import type { AerialsSimulation } from '../../../src/sports/aerials/simulation';
-import type { CrashKind } from '../../../src/sports/aerials/landing';
 import { STRAIGHT_JUMP } from './skierHelpers';
-
-const CRASHES: readonly CrashKind[] = [
-  'hand drag',
-  'back-slap',
-  'fell forward',
-  'fell on the side',
-  'sat down',
-  'not upright',
-];
 
 describe('a straight jump from the small kicker', () => {
   const run = AERIALS_ENGINE.simulate({ kicker: 'small' }, STRAIGHT_JUMP);
@@ -46,18 +36,16 @@ describe('a straight jump from the small kicker', () => {
     expect(s.finished).toBe(true);
   });
 
-  // measured: it leaves at 39.2 km/h, flies 2.13 s, its COM 6.9 m above the table at the top,
-  // and crashes: "hand drag", the hands on the snow at 8.35 s
-  it('says whether it landed, or names the crash', () => {
-    if (report.landed) {
-      expect(report.crash).toBeNull();
-      expect(report.landingErrorDeg).not.toBeNull();
-    } else {
-      expect(CRASHES).toContain(report.crash);
-      expect(report.problem).toContain(report.crash!);
-    }
+  // measured: it leaves at 39.7 km/h, flies 2.03 s, its COM 6.7 m above the table at the top, turns
+  // 41 deg forward (the kicker sent it off leaning back), touches down at 8.23 s and lands, riding
+  // the hill in a deep crouch: 39.6 deg RMS from the snow's normal
+  it('lands: no crash, a landing error, read as no somersault', () => {
+    expect(report.landed).toBe(true);
+    expect(report.crash).toBeNull();
+    expect(report.code).toBeNull();
+    expect(report.landingErrorDeg!).toBeLessThan(45);
     const verdict = AERIALS_ENGINE.verdict(s.recording, { kicker: 'small' });
-    expect(verdict.valid).toBe(report.landed);
+    expect(verdict.valid).toBe(true);
     expect(verdict.code).toBe(report.code);
     expect(AERIALS_ENGINE.metric.cost(s.recording, { kicker: 'small' })).toBeLessThan(
       AERIALS_ENGINE.metric.worst,
