@@ -166,12 +166,17 @@ export interface JumpAnalysis {
   readonly read: JumpRead | null;
 }
 
-/** The first part other than the skis that touched the snow, from the recorded moments. */
+/**
+ * The first part other than the skis that touched the snow, from the recorded moments, up to the
+ * end of the landing area: the landing is judged there, and a skier who stood it may still fall
+ * in the out-run's transition before the recording ends.
+ */
 function firstOtherTouch(recording: Recording): { part: Exclude<TouchingPart, 'skis'>; t: number } | null {
+  const until = recording.moments.landingAreaEnd ?? Infinity;
   let best: { part: Exclude<TouchingPart, 'skis'>; t: number } | null = null;
   for (const [part, key] of Object.entries(TOUCH_MOMENTS) as [Exclude<TouchingPart, 'skis'>, string][]) {
     const t = recording.moments[key];
-    if (t !== null && t !== undefined && (best === null || t < best.t)) best = { part, t };
+    if (t !== null && t !== undefined && t <= until && (best === null || t < best.t)) best = { part, t };
   }
   return best;
 }
