@@ -56,14 +56,14 @@ export function runUntil(
 /**
  * The straight jump of straightJump.test.ts, found by a search over the actions' times and
  * parameters (scratch/aerAuthor.ts): start (single), crouch, takeoff forward before the kicker
- * (the trunk 4 deg forward, 80 % of the legs' strength), layout just after the lip, landing.
+ * (the trunk 4 deg forward, 96 % of the legs' strength), layout just after the lip, landing.
  */
 export const STRAIGHT_JUMP = [
   { t: 0, action: 'start-small', x: 0, y: 0.3 },
   { t: 5.2, action: 'crouch-arms-up', x: 0, y: 0 },
-  { t: 5.525, action: 'takeoff-forward', x: 0.5698, y: 0.7966 },
-  { t: 6.502, action: 'layout', x: 0.6143, y: 0.9477 },
-  { t: 7.8725, action: 'landing', x: 0.5162, y: 0.4771 },
+  { t: 5.5154, action: 'takeoff-forward', x: 0.5671, y: 0.9637 },
+  { t: 6.7296, action: 'layout', x: 0.2189, y: 0.6132 },
+  { t: 7.8463, action: 'landing', x: 0.5486, y: 0.5933 },
 ];
 
 /** x of the start action for a distance down the in-run (site.ts startDistance inverted) */

@@ -36,14 +36,15 @@ describe('a straight jump from the small kicker', () => {
     expect(s.finished).toBe(true);
   });
 
-  // measured: it leaves at 39.7 km/h, flies 2.03 s, its COM 6.7 m above the table at the top, turns
-  // 41 deg forward (the kicker sent it off leaning back), touches down at 8.23 s and lands, riding
-  // the hill in a deep crouch: 39.6 deg RMS from the snow's normal
+  // measured: it leaves at 39.2 km/h, flies 2.02 s, its COM 6.5 m above the table at the top, turns
+  // 49 deg forward (the kicker sent it off leaning back), touches down at 8.23 s and lands, 7.4
+  // deg RMS from the snow's normal to the end of the landing area (a hand touches the snow in the
+  // out-run's transition 0.45 s later, which is no longer the landing's)
   it('lands: no crash, a landing error, read as no somersault', () => {
     expect(report.landed).toBe(true);
     expect(report.crash).toBeNull();
     expect(report.code).toBeNull();
-    expect(report.landingErrorDeg!).toBeLessThan(45);
+    expect(report.landingErrorDeg!).toBeLessThan(10);
     const verdict = AERIALS_ENGINE.verdict(s.recording, { kicker: 'small' });
     expect(verdict.valid).toBe(true);
     expect(verdict.code).toBe(report.code);
