@@ -87,6 +87,9 @@ const PART_OF_LINK: Readonly<Record<string, Exclude<TouchingPart, 'skis'>>> = {
 /** the shin and boot of the welded leg count as the seat and legs: a skier down on the snow */
 const LEG_PART: Exclude<TouchingPart, 'skis'> = 'seat';
 
+/** the moments of the parts' first touches, listed once (crashedAt is read every step) */
+const TOUCH_KEYS = Object.values(TOUCH_MOMENTS);
+
 /** The contact log's groups (links) and surfaces (places along the site). */
 export const CONTACT_GROUPS = [
   { name: 'skis', links: ['skiL', 'skiR'] },
@@ -212,7 +215,7 @@ class Course implements StepHook {
   /** s: the first touch of the snow by a part other than the skis (null: none) */
   get crashedAt(): number | null {
     let first: number | null = null;
-    for (const key of Object.values(TOUCH_MOMENTS)) {
+    for (const key of TOUCH_KEYS) {
       const t = this.moments[key];
       if (t !== null && (first === null || t < first)) first = t;
     }
