@@ -120,24 +120,17 @@ const diverLink = (name: string): LinkSpec => {
  */
 export const BOOT_FORWARD_LEAN_DEG = 15;
 const LEAN = (BOOT_FORWARD_LEAN_DEG * Math.PI) / 180;
+const [sinL, cosL] = [Math.sin(LEAN), Math.cos(LEAN)];
 /** m: the knee (A.4) and the diver's ankle height (A.2), table frame */
 const KNEE: Vec3Tuple = [0.086, -0.475, 0.025];
 const ANKLE_Y = -0.85;
 /** m: the boot and ski move with the ankle as the shin leans: back, and a little up */
-const ANKLE_SHIFT: Vec3Tuple = [
-  0,
-  (KNEE[1] - ANKLE_Y) * (1 - Math.cos(LEAN)),
-  -(KNEE[1] - ANKLE_Y) * Math.sin(LEAN),
-];
+const ANKLE_SHIFT: Vec3Tuple = [0, (KNEE[1] - ANKLE_Y) * (1 - cosL), -(KNEE[1] - ANKLE_Y) * sinL];
 const belowAnkle = (p: Vec3Tuple): Vec3Tuple => [p[0], p[1] + ANKLE_SHIFT[1], p[2] + ANKLE_SHIFT[2]];
 /** A point of the square shin, turned forward about the knee by the lean (about +x). */
 const onLeanedShin = (p: Vec3Tuple): Vec3Tuple => {
   const [dy, dz] = [p[1] - KNEE[1], p[2] - KNEE[2]];
-  return [
-    p[0],
-    KNEE[1] + dy * Math.cos(LEAN) - dz * Math.sin(LEAN),
-    KNEE[2] + dy * Math.sin(LEAN) + dz * Math.cos(LEAN),
-  ];
+  return [p[0], KNEE[1] + dy * cosL - dz * sinL, KNEE[2] + dy * sinL + dz * cosL];
 };
 /** The diver's shin (A.1, "as the diver"): principal moments about its own axes, square to the ski. */
 const SHIN = {
@@ -146,7 +139,6 @@ const SHIN = {
   inertia: [0.0522, 0.0069, 0.0522] as Vec3Tuple,
 };
 /** The shin's tensor turned by the lean about x: R diag(a, b, c) R^T, its y-z entry s c (b - c). */
-const [sinL, cosL] = [Math.sin(LEAN), Math.cos(LEAN)];
 const LEANED_SHIN_INERTIA: Vec3Tuple = [
   SHIN.inertia[0],
   cosL * cosL * SHIN.inertia[1] + sinL * sinL * SHIN.inertia[2],
