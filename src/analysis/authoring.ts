@@ -5,7 +5,8 @@
  * what the search scores is exactly what is written), and one evaluation: simulate, analyse the
  * takeoff, and score against the gallery's targets (galleryTargets.ts).
  */
-import { MAX_MOTION_SECONDS, type MotionDocument, type MotionEvent } from '../motion/document';
+import { MAX_MOTION_SECONDS, type MotionEvent } from '../motion/document';
+import type { DivingMotion } from '../sports/diving';
 import { DIVING_ACTION_BY_ID } from '../sports/diving/actions';
 import { galleryTargets, type TargetResult } from './galleryTargets';
 import { simulateMotion } from './motionRun';
@@ -118,7 +119,7 @@ export interface Evaluation {
 export const FAILED_SCORE = 1e6;
 
 /** Simulates a motion and scores it against the gallery's targets as dive number `code`. */
-export function evaluateMotion(doc: MotionDocument, code: string): Evaluation {
+export function evaluateMotion(doc: DivingMotion, code: string): Evaluation {
   try {
     const { report } = simulateMotion(doc);
     const t = report.takeoff;
@@ -172,17 +173,17 @@ export function evaluateMotion(doc: MotionDocument, code: string): Evaluation {
 
 /** The document with these events (and platform), everything else as in `doc`. */
 export const withEvents = (
-  doc: MotionDocument,
+  doc: DivingMotion,
   events: readonly MotionEvent[],
   platform?: 5 | 10,
-): MotionDocument => ({
+): DivingMotion => ({
   ...doc,
   environment: { ...doc.environment, platform: platform ?? doc.environment.platform },
   events,
 });
 
 /** A version-1 motion file's text (the gallery's format): title kept, one-space indent, newline at the end. */
-export function versionOneText(doc: MotionDocument): string {
+export function versionOneText(doc: DivingMotion): string {
   const file = {
     version: 1,
     sport: doc.sport,

@@ -13,10 +13,9 @@
 import { STEP } from '../sim/world';
 import { MAX_MOTION_SECONDS } from '../motion/document';
 import { stepOf } from '../sports/runEvents';
-import type { DiveEvent } from '../sports/diving/simulation';
 import { NO_ENTRY_COST, ENTRY_WINDOW_TOLERANCE } from '../sports/diving/engine';
 import type { SportSetting } from '../sports';
-import type { SportEngine, SportSimulation } from '../sports/engine';
+import type { EngineEvent, SportEngine, SportSimulation } from '../sports/engine';
 import { engineOf } from '../sports/engines';
 
 /** rad^2: diving's cost of a motion that never enters the water (worse than any entry: E <= pi) */
@@ -56,7 +55,7 @@ export interface OptimizeResult {
   /** simulations run */
   evaluations: number;
   /** the events with the optimized value applied */
-  events: DiveEvent[];
+  events: EngineEvent[];
 }
 
 /** The cost of a simulated motion by its sport's metric (diving: the entry cost, rad^2). */
@@ -74,7 +73,7 @@ export class EventEvaluator {
 
   constructor(
     readonly setting: SportSetting,
-    readonly events: readonly DiveEvent[],
+    readonly events: readonly EngineEvent[],
     readonly index: number,
     readonly parameter: Parameter,
     /** s: the saved state is taken here (for t: the earliest sample; else the event's time) */
@@ -94,7 +93,7 @@ export class EventEvaluator {
   }
 
   /** Events with events[index]'s parameter set to value (t kept in order, x and y in [0,1]). */
-  withValue(value: number): DiveEvent[] {
+  withValue(value: number): EngineEvent[] {
     return eventsWithValue(this.events, this.index, this.parameter, value);
   }
 
@@ -115,7 +114,7 @@ export class EventEvaluator {
 
 /** The bracket a parameter may take: t stays between its neighbours' times, x and y in [0,1]. */
 export function bracket(
-  events: readonly DiveEvent[],
+  events: readonly EngineEvent[],
   index: number,
   parameter: Parameter,
   range: number,
@@ -223,11 +222,11 @@ export function goldenSection(f: (x: number) => number, a: number, b: number, to
 
 /** Events with events[index]'s parameter set to value. */
 export const eventsWithValue = (
-  events: readonly DiveEvent[],
+  events: readonly EngineEvent[],
   index: number,
   parameter: Parameter,
   value: number,
-): DiveEvent[] => events.map((e, i) => (i === index ? { ...e, [parameter]: value } : e));
+): EngineEvent[] => events.map((e, i) => (i === index ? { ...e, [parameter]: value } : e));
 
 /**
  * What an optimization will do, before any simulation: the bracket, where the saved state is
@@ -236,7 +235,7 @@ export const eventsWithValue = (
  */
 export interface OptimizationPlan {
   readonly setting: SportSetting;
-  readonly events: readonly DiveEvent[];
+  readonly events: readonly EngineEvent[];
   readonly index: number;
   readonly parameter: Parameter;
   readonly lo: number;
@@ -253,7 +252,7 @@ export interface OptimizationPlan {
 
 export function planOptimization(
   setting: SportSetting,
-  events: readonly DiveEvent[],
+  events: readonly EngineEvent[],
   index: number,
   parameter: Parameter,
   options: OptimizeOptions = {},
@@ -320,7 +319,7 @@ export function optimizationResult(
 
 export function optimizeEvent(
   setting: SportSetting,
-  events: readonly DiveEvent[],
+  events: readonly EngineEvent[],
   index: number,
   parameter: Parameter,
   options: OptimizeOptions = {},

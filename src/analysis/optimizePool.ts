@@ -31,7 +31,7 @@ import {
   type Parameter,
   type Sample,
 } from './optimize';
-import type { DiveEvent } from '../sports/diving/simulation';
+import type { EngineEvent } from '../sports/engine';
 
 export type ToOptimizer =
   /** the job the evaluations that follow belong to (the worker builds its saved state for it) */
@@ -198,7 +198,7 @@ export class OptimizerPool {
   /** optimizeEvent on the pool: the same result, with progress and cancelling. */
   async run(
     setting: SportSetting,
-    events: readonly DiveEvent[],
+    events: readonly EngineEvent[],
     index: number,
     parameter: Parameter,
     options: PoolOptions = {},

@@ -2,8 +2,8 @@
  * A motion document simulated and analysed: what `npm run simulate` prints and what the app shows
  * at the end of a dive. The same function runs in Node and in the worker.
  */
-import { trajectoryHash } from '../motion/hash';
-import { STATE_STRIDE, type Recording } from '../sim/recording';
+import { recordingHash } from '../sim/recordingHash';
+import type { Recording } from '../sim/recording';
 import type { DiveInput } from '../sports/diving/simulateDive';
 import type { DiveEvent } from '../sports/diving/simulation';
 import type { PlatformHeight } from '../sports/diving/environment';
@@ -65,10 +65,7 @@ export interface MotionReport {
   trajectoryHash: string;
 }
 
-/** Hash of every state in a recording. */
-export function recordingHash(rec: Recording): string {
-  return trajectoryHash(rec.states, rec.frameCount * rec.bodies.length * STATE_STRIDE);
-}
+export { recordingHash } from '../sim/recordingHash';
 
 /**
  * The report of a recorded dive; wallSeconds is how long simulating it took (0 if unknown),

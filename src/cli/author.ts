@@ -11,7 +11,8 @@
  */
 import { readFileSync, writeFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
-import { MotionError, parseMotionJson, type MotionDocument } from '../motion/document';
+import { MotionError, motionOfSport, parseMotionJson } from '../motion/document';
+import type { DivingMotion } from '../sports/diving';
 import {
   codeFromFile,
   decodeEvents,
@@ -78,9 +79,9 @@ if (values.platform !== undefined) {
   platform = Number(values.platform) as 5 | 10;
 }
 
-let doc: MotionDocument;
+let doc: DivingMotion;
 try {
-  doc = parseMotionJson(readFileSync(file, 'utf8'));
+  doc = motionOfSport(parseMotionJson(readFileSync(file, 'utf8')), 'diving');
 } catch (e) {
   fail(e instanceof MotionError ? `${file}: ${e.message}` : `cannot read ${file}: ${(e as Error).message}`);
 }
@@ -172,7 +173,7 @@ const searchSeconds = (performance.now() - wallStart) / 1000;
 // Confirm: the best document, rounded as written, simulated again here and read back from its text.
 const bestDoc = docOf(result.best);
 const text = versionOneText(bestDoc);
-const confirmed = evaluateMotion(parseMotionJson(text), code);
+const confirmed = evaluateMotion(motionOfSport(parseMotionJson(text), 'diving'), code);
 writeFileSync(out, text);
 log(`author: ${confirmed.targets.met ? 'targets met' : 'targets not met'}: ${line(confirmed)}; wrote ${out}`);
 

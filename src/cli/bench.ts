@@ -11,7 +11,8 @@
  */
 import { settingOf } from '../sports';
 import { readFileSync } from 'node:fs';
-import { MOTION_VERSION, parseMotionJson, type MotionDocument } from '../motion/document';
+import { MOTION_VERSION, motionOfSport, parseMotionJson } from '../motion/document';
+import type { DivingMotion } from '../sports/diving';
 import { simulateDive } from '../sports/diving/simulateDive';
 import { diveInput } from '../analysis/report';
 import { optimizeEvent } from '../analysis/optimize';
@@ -26,11 +27,12 @@ const THESIS_DIVING = 3.7;
 
 interface Case {
   name: string;
-  doc: MotionDocument;
+  doc: DivingMotion;
   until?: number;
 }
 
-const motion = (file: string) => parseMotionJson(readFileSync(`public/motions/diving/${file}`, 'utf8'));
+const motion = (file: string) =>
+  motionOfSport(parseMotionJson(readFileSync(`public/motions/diving/${file}`, 'utf8')), 'diving');
 
 const CASES: Case[] = [
   {

@@ -14,7 +14,8 @@ import { degreeOfDifficulty, diveCode, diveName, type DiveNumber } from '../anal
 import { simulateMotion } from '../analysis/motionRun';
 import { add, rotate, sub, type Vec3 } from '../analysis/vec3';
 import { parseMotionFileText } from '../motion/file';
-import type { MotionDocument } from '../motion/document';
+import { motionOfSport } from '../motion/document';
+import type { DivingMotion } from '../sports/diving';
 import type { Recording } from '../sim/recording';
 import type { SportRun } from '../sports/engine';
 import type { Landmarks } from '../sports/sport';
@@ -171,7 +172,7 @@ const round = (v: number | null, digits: number): number | null =>
   v === null ? null : Math.round(v * 10 ** digits) / 10 ** digits;
 
 /** One gallery entry: the slot's motion simulated and described. */
-export function galleryEntry(slot: GallerySlot, doc: MotionDocument): GalleryEntry {
+export function galleryEntry(slot: GallerySlot, doc: DivingMotion): GalleryEntry {
   const { run, report } = simulateMotion(doc);
   const platform = doc.environment.platform;
   return {
@@ -206,7 +207,7 @@ export interface BuiltGallery {
 export function buildGallery(dir = GALLERY_DIR): BuiltGallery {
   const present = GALLERY_SLOTS.filter((slot) => existsSync(join(dir, slot.file)));
   const dives = present.map((slot) =>
-    galleryEntry(slot, parseMotionFileText(readFileSync(join(dir, slot.file), 'utf8'))),
+    galleryEntry(slot, motionOfSport(parseMotionFileText(readFileSync(join(dir, slot.file), 'utf8')), 'diving')),
   );
   // the diver is the same in every dive: the figure is read off a freshly built one
   const figure = figureOf(buildCharacter(DIVER, STEP));

@@ -19,6 +19,7 @@ export type { MotionEnvironment, MotionMeta } from './v2';
 export type { MotionDocumentV1 } from './v1';
 export type { MotionDocumentV2 } from './v2';
 export type { MotionDocumentV3, SportMotionDocument } from './v3';
+export { motionOfSport } from './v3';
 export { KNOWN_MOTION_VERSIONS, migrateV1ToV2, migrateV2ToV3 } from './migrate';
 
 /** The document version this code writes (it reads every one of KNOWN_MOTION_VERSIONS). */
@@ -30,11 +31,15 @@ export type MotionDocument = LatestMotionDocument;
  * Checks any value as a motion document of any known version; returns a fresh latest-version copy.
  * Throws only MotionError. Beyond its schema, a motion must follow its sport's one rule for which
  * action may follow which (the rule the simulation and the timeline apply): refused here, at every
- * edge (link, file, storage), with the sentence they give ("event 2: ... cannot follow ...").
+ * edge (link, file, storage), with the sentence they give ("event 2: ... cannot follow ..."); given
+ * the environment, so a start the environment rules out (aerials: the other kicker's) is refused.
  */
 export function parseMotion(input: unknown): MotionDocument {
   const doc = readAnyVersion(input);
-  const problem = sportOf(doc.sport).sequenceProblem(doc.events.map((e) => e.action));
+  const problem = sportOf(doc.sport).sequenceProblem(
+    doc.events.map((e) => e.action),
+    doc.environment,
+  );
   if (problem) throw new MotionError(problem);
   return doc;
 }
@@ -101,7 +106,7 @@ export function canonicalMotion(doc: MotionDocument): MotionDocument {
     environment: sportOf(sport).environment.canonical(environment) as typeof environment,
     meta: orderedMeta satisfies MotionMeta,
     events: events.map(({ t, action, x, y }) => ({ t, action, x, y })),
-  };
+  } as MotionDocument;
 }
 
 /** The compact canonical JSON of a motion (for links, storage and comparing content); validates first. */

@@ -7,7 +7,7 @@
 import * as v from 'valibot';
 import { SPORT_IDS, SPORTS, isSportId, type EnvironmentOf, type SportId } from '../sports';
 import type { SportDefinition } from '../sports/sport';
-import { describeValue } from './error';
+import { MotionError, describeValue } from './error';
 import { eventsSchemaFor } from './events';
 import { got, isRecord, record } from './schema';
 import { MetaSchema, type MotionMeta } from './v2';
@@ -86,3 +86,13 @@ function schemaOf<S extends SportId>(sport: S) {
 /** Each sport's version-3 schema, built once. */
 export const MotionSchemasV3: { readonly [S in SportId]: v.GenericSchema<unknown, SportMotionDocument<S>> } =
   Object.fromEntries(SPORT_IDS.map((id) => [id, schemaOf(id)])) as never;
+
+/**
+ * The document as one sport's (for the tools that serve one sport: diving's authoring, bench and
+ * gallery builder); a motion of another sport is refused in words, never read as this one.
+ */
+export function motionOfSport<S extends SportId>(doc: MotionDocumentV3, sport: S): SportMotionDocument<S> {
+  if (doc.sport !== sport)
+    throw new MotionError(`this is a ${doc.sport} motion, and only a ${sport} motion is read here`);
+  return doc as SportMotionDocument<S>;
+}

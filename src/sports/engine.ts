@@ -76,7 +76,27 @@ export interface SportMetric<Env> {
   readonly measured: (simulation: SportSimulation) => boolean;
 }
 
-export interface SportEngine<Env = unknown, Report = unknown> {
+/**
+ * What every sport's report has, whatever else it says: the shared code reads only these (the
+ * share link's and the autosave's trajectory hash, the result card's title line, the events not
+ * simulated); the rest is the sport's own and read by its own result card.
+ */
+export interface SportReport {
+  readonly sport: string;
+  /** the motion's code ("105B", "bLTL"); null when it is none */
+  readonly code: string | null;
+  readonly name: string;
+  /** degree of difficulty, null when none is known */
+  readonly dd: number | null;
+  /** why the motion is no valid one (a failed dive, a crash), null when it is */
+  readonly problem: string | null;
+  /** events timed after the motion was over: not simulated */
+  readonly eventsAfterTheEnd: number;
+  /** SHA-256 of the recorded states (src/sim/recordingHash.ts) */
+  readonly trajectoryHash: string;
+}
+
+export interface SportEngine<Env = unknown, Report extends SportReport = SportReport> {
   readonly id: string;
   readonly character: CharacterTable;
   /** the dofs its balance controller drives, or null for a character that does not balance */
@@ -125,4 +145,9 @@ export interface SportLive {
   readonly airborne: (simulation: SportSimulation) => boolean;
   /** +1 when the athlete starts facing +z, -1 facing -z: the sign of a forward somersault */
   readonly facing: (simulation: SportSimulation) => 1 | -1;
+  /**
+   * m: the height of the sport's reference level (world y) the HUD measures the centre of mass
+   * from (diving: the water's surface, 0; aerials: the table top)
+   */
+  readonly heightReference: (simulation: SportSimulation) => number;
 }

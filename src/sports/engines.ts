@@ -5,6 +5,8 @@
  */
 import type { SportId } from './index';
 import type { SportEngine } from './engine';
+import { AERIALS_ENGINE, type AerialsReport } from './aerials/engine';
+import type { AerialsEnvironment } from './aerials';
 import { DIVING_ENGINE } from './diving/engine';
 import type { DivingEnvironment } from './diving';
 import type { MotionReport } from '../analysis/report';
@@ -12,12 +14,17 @@ import type { MotionReport } from '../analysis/report';
 /** Each sport's environment and report types, by id. */
 export interface SportTypes {
   diving: { environment: DivingEnvironment; report: MotionReport };
+  aerials: { environment: AerialsEnvironment; report: AerialsReport };
 }
+
+/** The report of any registered sport, told apart by its `sport` (what the worker sends the UI). */
+export type SportReportOf<S extends SportId = SportId> = SportTypes[S]['report'];
 
 export const ENGINES: {
   readonly [S in SportId]: SportEngine<SportTypes[S]['environment'], SportTypes[S]['report']>;
 } = {
   diving: DIVING_ENGINE,
+  aerials: AERIALS_ENGINE,
 };
 
 /** A sport's engine, with its types widened to the seam's (for code that serves every sport). */

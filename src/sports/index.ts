@@ -3,10 +3,11 @@
  * document (motion, state, UI) looks its sport up here. Definitions only (data and pure rules);
  * the engines are in ./engines.ts, the venues in src/view/venues/.
  */
+import { AERIALS } from './aerials';
 import { DIVING } from './diving';
 import type { SportDefinition } from './sport';
 
-export const SPORTS = { diving: DIVING } as const;
+export const SPORTS = { diving: DIVING, aerials: AERIALS } as const;
 
 export type SportId = keyof typeof SPORTS;
 export const SPORT_IDS = Object.keys(SPORTS) as SportId[];

@@ -2,8 +2,9 @@
  * Questions the UI asks of the session's state: what the time controls may do now, which pose the
  * inset shows, whether to tell the user the machine cannot keep up.
  */
-import type { DivingActionId } from '../sports/diving/actionIds';
 import type { SessionState } from './sessionStore';
+import type { SportReportOf } from '../sports/engines';
+import { outcomeTime } from '../sports/outcome';
 
 /** The Start button begins the clock of a diver standing ready. */
 export const canStart = (s: SessionState): boolean => s.status === 'ready';
@@ -14,7 +15,7 @@ export const canStep = (s: SessionState): boolean => s.status === 'ready' || s.s
 
 /** What the inset shows: the previewed pad, else the current action at its point. */
 export interface InsetSubject {
-  readonly action: DivingActionId;
+  readonly action: string;
   readonly x: number;
   readonly y: number;
   /** true while previewing a pad the pointer is over, false for the action in force */
@@ -33,12 +34,12 @@ export function insetSubject(
     readonly cursor: number;
     readonly selected: number | null;
     readonly history: {
-      readonly present: readonly { t: number; action: DivingActionId; x: number; y: number }[];
+      readonly present: readonly { t: number; action: string; x: number; y: number }[];
     };
   },
 ): InsetSubject | null {
   if (s.preview) return { ...s.preview, previewing: true };
-  const pick = (e: { action: DivingActionId; x: number; y: number } | undefined) =>
+  const pick = (e: { action: string; x: number; y: number } | undefined) =>
     e ? { action: e.action, x: e.x, y: e.y, previewing: false } : null;
   if (offline?.active) {
     const events = offline.history.present;
@@ -59,7 +60,7 @@ export function slowdown(s: SessionState): { asked: number; achieved: number } |
 export type InterfaceMode = 'live' | 'replay' | 'editing';
 
 /**
- * live: no recording on the timeline, the pads act on the diver now; replay: the recording plays;
+ * live: no recording on the timeline, the pads act on the athlete now; replay: the recording plays;
  * editing: it is paused at the cursor, a press inserts or moves an event there.
  */
 export function interfaceMode(offline: {
@@ -70,14 +71,15 @@ export function interfaceMode(offline: {
 }
 
 /**
- * The result card is shown once the diver has entered the water on screen: live, the report comes
- * after the entry; while a recording plays, once the view has drawn the report's entry (its end
- * if there is none), so a link that plays does not give the outcome away before the dive is seen,
- * and watching a dive again the card does not cover its entry (at the end of a playback it waits
- * for the view to catch up). A recording paused where the view shows it (editing) shows its result.
+ * The result card is shown once the outcome is on screen (diving: the entry into the water): live,
+ * the report comes after it; while a recording plays, once the view has drawn the report's outcome
+ * (src/sports/outcome.ts; its end if there is none), so a link that plays does not give the
+ * outcome away before the motion is seen, and watching it again the card does not cover its
+ * outcome (at the end of a playback it waits for the view to catch up). A recording paused where
+ * the view shows it (editing) shows its result.
  */
 export function resultCardShown(
-  report: { readonly entryTime: number | null } | null,
+  report: SportReportOf | null,
   offline: {
     readonly active: boolean;
     readonly playing: boolean;
@@ -90,6 +92,6 @@ export function resultCardShown(
   if (!offline.active) return true;
   // paused where the view shows (editing): the result is there to read wherever the cursor is
   if (!offline.playing && Math.abs(offline.drawnTime - offline.cursor) < 1e-9) return true;
-  const at = report.entryTime ?? offline.duration;
+  const at = outcomeTime(report) ?? offline.duration;
   return offline.drawnTime >= Math.min(at, offline.duration) - 1e-9;
 }

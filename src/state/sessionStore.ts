@@ -1,24 +1,21 @@
 /**
- * The online session's store (zustand): which platform, the events pressed so far, the current
+ * The online session's store (zustand): the sport and its environment, the events pressed so far, the current
  * action, whether the clock runs and how fast, the speed the worker really achieves, the live HUD
  * numbers, the final report and any error. It holds what React shows at a few Hz; the 60 Hz frames
  * never pass through it (the render loop reads them from the frame buffer).
  */
 import { INITIAL_SETTING, type SportSetting } from '../sports';
 import { createStore } from 'zustand/vanilla';
-import type { DivingActionId } from '../sports/diving/actionIds';
-import type { Facing } from '../sports/diving/actions';
-import type { MotionReport } from '../analysis/report';
+import type { SportReportOf } from '../sports/engines';
 import type { LiveStats, MotionEventData } from '../worker/protocol';
 import type { CameraPreset } from '../view';
 
 /**
- * loading: the worker is (re)starting the session; ready: the diver stands on the platform and the
- * clock has not started; running / paused: the dive is under way; finished: the diver is in the
- * water and the report is in.
+ * loading: the worker is (re)starting the session; ready: the athlete stands ready after the start
+ * action and the clock has not started; running / paused: the motion is under way; finished: it is
+ * over (in the water, stopped on the out-run) and the report is in.
  */
 export type SessionStatus = 'loading' | 'ready' | 'running' | 'paused' | 'finished';
-export type Platform = 5 | 10;
 /** simulated seconds per wall second */
 export const SPEEDS = [1, 0.5, 0.25, 0.1] as const;
 export type Speed = (typeof SPEEDS)[number];
@@ -32,18 +29,16 @@ export interface PadPoint {
 
 /** The pose the inset shows while the pointer is over a pad (or a pad has the keyboard focus). */
 export interface PadPreview extends PadPoint {
-  readonly action: DivingActionId;
+  readonly action: string;
 }
 
 export interface SessionState {
   status: SessionStatus;
   /** the sport and its environment: the one owner of them (the timeline's motion shares it) */
   setting: SportSetting;
-  /** the events of this dive, the first stand at t = 0 */
+  /** the events of this motion, the start action at t = 0 */
   events: MotionEventData[];
-  currentAction: DivingActionId | null;
-  /** fixed by the first stand */
-  facing: Facing | null;
+  currentAction: string | null;
   speed: Speed;
   /** simulated seconds per wall second over the last second, from the worker */
   achievedSpeed: number;
@@ -52,9 +47,9 @@ export interface SessionState {
   /** wall time (ms, performance.now) the worker last reported being behind */
   behindAt: number | null;
   stats: LiveStats | null;
-  report: MotionReport | null;
-  /** the last point pressed on each pad (kept across restarts, so a dive can be repeated) */
-  lastPressed: Partial<Record<DivingActionId, PadPoint>>;
+  report: SportReportOf | null;
+  /** the last point pressed on each pad, by action id (kept across restarts, so a motion can be repeated) */
+  lastPressed: Partial<Record<string, PadPoint>>;
   preview: PadPreview | null;
   camera: CameraPreset;
   /** a worker error or a refused press, shown until the next press or restart */
@@ -68,7 +63,6 @@ export const initialSessionState = (): SessionState => ({
   setting: INITIAL_SETTING,
   events: [],
   currentAction: null,
-  facing: null,
   speed: 1,
   achievedSpeed: 1,
   behind: false,

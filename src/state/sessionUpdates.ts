@@ -1,11 +1,9 @@
 /**
  * How the session's state changes on each thing that happens: a restart, the diver standing ready,
  * the clock starting or pausing, an event applied, a clock report from the worker, the end of the
- * dive. Each is a pure function of the state, so the rules are testable without a worker.
+ * motion. Each is a pure function of the state, so the rules are testable without a worker.
  */
-import { DIVING_ACTION_BY_ID } from '../sports/diving/actions';
-import type { DivingActionId } from '../sports/diving/actionIds';
-import type { MotionReport } from '../analysis/report';
+import type { SportReportOf } from '../sports/engines';
 import type { FromWorker, MotionEventData } from '../worker/protocol';
 import type { PadPoint, SessionState, Speed } from './sessionStore';
 import type { SportSetting } from '../sports';
@@ -21,7 +19,6 @@ export const restarting =
     setting,
     events: [],
     currentAction: null,
-    facing: null,
     stats: null,
     report: null,
     behind: false,
@@ -29,14 +26,13 @@ export const restarting =
     error: null,
   });
 
-/** The diver stands on the platform after the first stand; the clock waits for Start. */
+/** The athlete stands ready after the start action; the clock waits for Start. */
 export const standingReady =
   (first: MotionEventData): Update =>
   () => ({
     status: 'ready',
     events: [first],
     currentAction: first.action,
-    facing: DIVING_ACTION_BY_ID.get(first.action)?.facing ?? null,
   });
 
 export const clockStarted: Update = (s) =>
@@ -51,10 +47,10 @@ export const speedChosen =
 
 /** A press on a pad: its crosshair moves there and the last refusal is forgotten. */
 export const padPressed =
-  (action: DivingActionId, point: PadPoint): Update =>
+  (action: string, point: PadPoint): Update =>
   (s) => ({ lastPressed: { ...s.lastPressed, [action]: point }, error: null });
 
-/** The worker applied an action: it becomes an event of the dive and the current action. */
+/** The worker applied an action: it becomes an event of the motion and the current action. */
 export const eventApplied =
   (event: MotionEventData): Update =>
   (s) => ({ events: [...s.events, event], currentAction: event.action });
@@ -76,8 +72,8 @@ export const clockReported =
     };
   };
 
-export const diveFinished =
-  (report: MotionReport, events: MotionEventData[]): Update =>
+export const motionFinished =
+  (report: SportReportOf, events: MotionEventData[]): Update =>
   () => ({ status: 'finished', report, events, behind: false });
 
 export const failed =
@@ -86,6 +82,6 @@ export const failed =
 
 /** The pointer (or the keyboard focus) is over a pad at `point`; null: it left `action`'s pad. */
 export const padPreviewed =
-  (action: DivingActionId, point: PadPoint | null): Update =>
+  (action: string, point: PadPoint | null): Update =>
   (s) =>
     point ? { preview: { action, ...point } } : s.preview?.action === action ? { preview: null } : {};

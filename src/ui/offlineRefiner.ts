@@ -14,7 +14,7 @@ import type { PadPoint, SessionStore } from '../state/sessionStore';
 import { sameSetting, sportOf, type SportSetting } from '../sports';
 import { canRedo, canUndo, dropped, historyOf, recorded, redone, undone } from '../state/history';
 import { inserted, removed, repointed, retimed, sameEvents, type EditResult } from '../state/timelineEdits';
-import type { DivingActionId } from '../sports/diving/actionIds';
+import { outcomeTime } from '../sports/outcome';
 import { createTakeStore, tookRecording, type TakeCause } from '../state/previousTake';
 import { EntryWatch } from './entryWatch';
 import type { OnlineSessionDriver } from './onlineSession';
@@ -207,7 +207,7 @@ export class OfflineRefiner {
   }
 
   /** Inserts `action` at the playhead's time, at `point` on its pad; the new event is selected. */
-  insert(action: DivingActionId, point: PadPoint): Promise<boolean> {
+  insert(action: string, point: PadPoint): Promise<boolean> {
     const before = this.state.history.present;
     const result = inserted(before, this.playhead.time, action, point);
     // the one event not in the list before is the new one
@@ -273,7 +273,8 @@ export class OfflineRefiner {
    */
   drawn(t: number): void {
     const before = this.state.drawnTime;
-    const entry = this.session.getState().report?.entryTime ?? this.state.duration;
+    const report = this.session.getState().report;
+    const entry = (report && outcomeTime(report)) ?? this.state.duration;
     if (
       t < entry !== before < entry ||
       Math.abs(t - before) >= CURSOR_EVERY_MS / 1000 ||

@@ -16,7 +16,7 @@ import {
   clockPaused,
   clockReported,
   clockStarted,
-  diveFinished,
+  motionFinished,
   eventApplied,
   failed,
   padPressed,
@@ -64,7 +64,7 @@ export class OnlineSessionDriver {
         this.entryWatch?.push(m.t0, m.interval, m.count, m.states);
       }),
       client.on('clock', (m) => set(clockReported(m, performance.now()))),
-      client.on('finished', (m) => set(diveFinished(m.report, m.events))),
+      client.on('finished', (m) => set(motionFinished(m.report, m.events))),
       client.on('error', (m) => set(failed(`simulation error: ${m.message}`))),
     );
   }

@@ -1,43 +1,45 @@
 /**
- * Which pads can be pressed now, and if not, why: the palette's view of the allowed order of the
- * actions (transitionProblem in the action table) and of the session's status. A dive starts with
- * a stand, so a diver standing ready takes only the stands (a stand restarts the dive with it).
+ * Which pads can be pressed now, and if not, why: the palette's view of the sport's rule for which
+ * action may follow which (its definition's sequenceProblem, given the environment) and of the
+ * session's status. A motion starts with a start action, so an athlete standing ready takes only
+ * those (a start restarts the motion with it).
  */
-import {
-  DIVING_ACTIONS,
-  DIVING_ACTION_BY_ID,
-  transitionProblem,
-  type Facing,
-} from '../sports/diving/actions';
-import type { DivingActionId } from '../sports/diving/actionIds';
+import type { SportDefinition } from '../sports/sport';
 import type { SessionState, SessionStatus } from '../state/sessionStore';
 
-/** For every action: null when it can be pressed, else the reason it cannot. */
-export type PadAvailability = Readonly<Record<DivingActionId, string | null>>;
+/** For every action of the sport: null when it can be pressed, else the reason it cannot. */
+export type PadAvailability = Readonly<Record<string, string | null>>;
+
+/** sequenceProblem says "event 3: ..."; on a pad the event is the one pressed, so it goes */
+const EVENT_PREFIX = /^event \d+: /;
 
 export function padAvailability(
+  sport: SportDefinition,
   status: SessionStatus,
-  current: DivingActionId | null,
-  facing: Facing | null,
+  pressed: readonly string[],
+  environment: unknown,
 ): PadAvailability {
-  const previous = status === 'ready' || current === null ? null : (DIVING_ACTION_BY_ID.get(current) ?? null);
-  const reason = (next: (typeof DIVING_ACTIONS)[number]): string | null => {
+  const before = status === 'ready' ? [] : pressed;
+  const reason = (next: string): string | null => {
     if (status === 'loading') return 'the simulation is starting';
-    if (status === 'finished') return 'the dive is over: restart to dive again';
-    return transitionProblem(previous, next, status === 'ready' ? null : facing);
+    if (status === 'finished') return `the ${sport.words.motion} is over: restart to go again`;
+    return sport.sequenceProblem([...before, next], environment)?.replace(EVENT_PREFIX, '') ?? null;
   };
-  return Object.fromEntries(DIVING_ACTIONS.map((a) => [a.id, reason(a)])) as Record<
-    DivingActionId,
-    string | null
-  >;
+  return Object.fromEntries(sport.actions.map((a) => [a.id, reason(a.id)]));
 }
 
-/** Offline, every pad can be pressed: to move the selected event's point, or to insert. */
-const OFFLINE_AVAILABILITY = Object.fromEntries(DIVING_ACTIONS.map((a) => [a.id, null])) as PadAvailability;
-
-/** The palette's pads now: offline (the timeline shown) all of them, online as the dive allows. */
-export const paletteAvailability = (
-  session: Pick<SessionState, 'status' | 'currentAction' | 'facing'>,
+/** The palette's pads now: offline (the timeline shown) all of them, online as the motion allows. */
+export function paletteAvailability(
+  sport: SportDefinition,
+  session: Pick<SessionState, 'status' | 'events' | 'setting'>,
   offline: boolean,
-): PadAvailability =>
-  offline ? OFFLINE_AVAILABILITY : padAvailability(session.status, session.currentAction, session.facing);
+): PadAvailability {
+  // offline every pad can be pressed: to move the selected event's point, or to insert
+  if (offline) return Object.fromEntries(sport.actions.map((a) => [a.id, null]));
+  return padAvailability(
+    sport,
+    session.status,
+    session.events.map((e) => e.action),
+    session.setting.environment,
+  );
+}

@@ -10,11 +10,11 @@ import { dirname, join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { Worker } from 'node:worker_threads';
 import { evaluateMotion, type Evaluation } from '../analysis/authoring';
-import type { MotionDocument } from '../motion/document';
+import type { DivingMotion } from '../sports/diving';
 
 export interface AuthorRequest {
   readonly id: number;
-  readonly doc: MotionDocument;
+  readonly doc: DivingMotion;
   readonly code: string;
 }
 
@@ -31,7 +31,7 @@ const bootstrap = `import(${JSON.stringify(tsxApi)}).then((tsx) => { tsx.registe
 
 export interface AuthorPool {
   /** the evaluations of the documents, in their order */
-  evaluate(docs: readonly MotionDocument[], code: string): Promise<Evaluation[]>;
+  evaluate(docs: readonly DivingMotion[], code: string): Promise<Evaluation[]>;
   close(): void;
 }
 

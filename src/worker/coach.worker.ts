@@ -12,6 +12,7 @@ const scope = self as unknown as {
   onmessage: ((e: MessageEvent<ToCoach>) => void) | null;
 };
 scope.onmessage = ({ data: { requestId, setting, events, report } }) => {
-  const advice = adviseOn(events, report, (edited) => new OfflineMotion(setting, edited).report());
+  // the coaching is diving's (its candidates are dive edits): only a diving motion is sent here
+  const advice = adviseOn(events, report, (edited) => new OfflineMotion(setting, edited).report() as typeof report);
   scope.postMessage({ requestId, advice });
 };

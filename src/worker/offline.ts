@@ -3,12 +3,11 @@
  * edit from the snapshot saved just before the earliest changed event, not from zero. The result
  * is bit-identical to simulating the edited motion from the start.
  */
-import type { MotionReport } from '../analysis/report';
 import { STEP } from '../sim/world';
 import { stepOf } from '../sports/runEvents';
 import { sportOf, type SportSetting } from '../sports';
 import type { EngineEvent, SportRun } from '../sports/engine';
-import { engineOf } from '../sports/engines';
+import { engineOf, type SportReportOf } from '../sports/engines';
 import { recordingFrames, type FrameChunk } from './frames';
 
 /** Index of the first event that differs in step, action or point; the shorter length if none. */
@@ -24,7 +23,10 @@ export function firstChange(before: readonly EngineEvent[], after: readonly Engi
 
 /** Refuses, before anything is simulated, events whose actions cannot follow each other. */
 function checkSequence(setting: SportSetting, events: readonly EngineEvent[]): void {
-  const problem = sportOf(setting.sport).sequenceProblem(events.map((e) => e.action));
+  const problem = sportOf(setting.sport).sequenceProblem(
+    events.map((e) => e.action),
+    setting.environment,
+  );
   if (problem) throw new Error(problem);
 }
 
@@ -33,7 +35,7 @@ export interface Resimulation {
   fromFrame: number;
   /** 1 ms steps simulated for this edit: what resimulating from a snapshot saved */
   steps: number;
-  report: MotionReport;
+  report: SportReportOf;
 }
 
 export class OfflineMotion {
@@ -59,9 +61,9 @@ export class OfflineMotion {
     return this.run.simulation.recording;
   }
 
-  report(): MotionReport {
+  report(): SportReportOf {
     const notSimulated = this.events.length - this.run.snapshots.length;
-    return this.engine.report(this.recording, this.setting.environment, 0, notSimulated) as MotionReport;
+    return this.engine.report(this.recording, this.setting.environment, 0, notSimulated) as SportReportOf;
   }
 
   /** Takes the edited events and resimulates from the snapshot before the earliest change. */

@@ -15,7 +15,7 @@ import {
   type PoolResult,
 } from '../analysis/optimizePool';
 import type { Parameter } from '../analysis/optimize';
-import type { DiveEvent } from '../sports/diving/simulation';
+import type { EngineEvent } from '../sports/engine';
 
 /** ms of CPU time (this thread's process: nothing else runs in it meanwhile) */
 const cpuMs = () => {
@@ -74,7 +74,7 @@ function virtualPort(clock: VirtualClock): OptimizerPort {
 export async function virtualPoolRun(
   size: number,
   setting: SportSetting,
-  events: readonly DiveEvent[],
+  events: readonly EngineEvent[],
   index: number,
   parameter: Parameter,
   options: PoolOptions = {},

@@ -4,8 +4,7 @@
  * it steps the simulation exactly 1 ms at a time to keep up with wall clock times speed.
  */
 import type { LinkGeometry } from '../sim/character/geometry';
-import type { MotionReport } from '../analysis/report';
-import type { DivingActionId } from '../sports/diving/actionIds';
+import type { SportReportOf } from '../sports/engines';
 import type { ExportRecording } from '../export/recording';
 import type { SportSetting } from '../sports';
 
@@ -15,7 +14,8 @@ export const FRAME_BODY_STRIDE = 7;
 export interface MotionEventData {
   /** s */
   t: number;
-  action: DivingActionId;
+  /** one of the sport's action ids (its definition's actions) */
+  action: string;
   x: number;
   y: number;
 }
@@ -24,7 +24,7 @@ export type ToWorker =
   /** start a new online session: the athlete standing ready in the setting after the first event */
   | { type: 'start'; setting: SportSetting; first: MotionEventData }
   /** apply an action now (at the current simulated time) */
-  | { type: 'apply'; action: DivingActionId; x: number; y: number; requestId: number }
+  | { type: 'apply'; action: string; x: number; y: number; requestId: number }
   | { type: 'pause' }
   | { type: 'resume' }
   /** advance this many ms of simulated time while paused */
@@ -32,7 +32,7 @@ export type ToWorker =
   /** simulated seconds per wall second: 1, 0.5, 0.25, 0.1 */
   | { type: 'speed'; speed: number }
   /** the pose an action at (x, y) would aim for, drawn in the inset */
-  | { type: 'preview'; action: DivingActionId; x: number; y: number; requestId: number }
+  | { type: 'preview'; action: string; x: number; y: number; requestId: number }
   /** offline: simulate a whole motion (answers 'resimulated' from frame 0) */
   | { type: 'load'; setting: SportSetting; events: MotionEventData[]; requestId: number }
   /** offline: the edited events; resimulates from the snapshot before the earliest change */
@@ -43,12 +43,14 @@ export type ToWorker =
 export interface LiveStats {
   /** s */
   time: number;
-  /** m above the water */
+  /** m above the sport's reference level (diving: the water; aerials: the table), its engine's live.height */
   comHeight: number;
+  /** m/s: the centre of mass's speed */
+  speed: number;
   /** so far, in half turns (signed degrees in somersaultDegrees) */
   somersaultDegrees: number;
   twistDegrees: number;
-  action: DivingActionId | null;
+  action: string | null;
   /** the sport's live phase (a key of its definition's words.phases: "platform", "flight", "water") */
   phase: string;
 }
@@ -73,7 +75,7 @@ export type FromWorker =
       stats: LiveStats;
     }
   | { type: 'preview'; requestId: number; states: Float32Array }
-  | { type: 'finished'; report: MotionReport; events: MotionEventData[] }
+  | { type: 'finished'; report: SportReportOf; events: MotionEventData[] }
   /**
    * offline: the recording from `fromFrame` on changed (frames before it are as they were); the
    * recording now has `frameCount` frames in all
@@ -85,7 +87,7 @@ export type FromWorker =
       frameCount: number;
       steps: number;
       frames: { t0: number; interval: number; count: number; states: Float32Array };
-      report: MotionReport;
+      report: SportReportOf;
       geometry: LinkGeometry[];
     }
   /** the offline recording (its states transferred, a copy of the worker's); null before any */

@@ -1,5 +1,5 @@
 /**
- * An online session, independent of the worker's messaging so it runs the same in tests: a dive
+ * An online session, independent of the worker's messaging so it runs the same in tests: a sport's
  * simulation the user drives by applying actions at the current simulated time, with its event
  * list, live rotation and the frames not yet sent.
  */
@@ -8,11 +8,9 @@ import { buildCharacter, placeCharacter, type Character } from '../sim/character
 import { characterGeometry } from '../sim/character/geometry';
 import { MAX_MOTION_SECONDS } from '../motion/document';
 import { LiveRotation } from '../analysis/live';
-import type { MotionReport } from '../analysis/report';
-import type { DivingActionId } from '../sports/diving/actionIds';
-import type { SportSetting } from '../sports';
+import { sportOf, type SportSetting } from '../sports';
 import type { SportEngine, SportSimulation } from '../sports/engine';
-import { engineOf } from '../sports/engines';
+import { engineOf, type SportReportOf } from '../sports/engines';
 import { FRAME_BODY_STRIDE, type LiveStats, type MotionEventData } from './protocol';
 import { recordingFrames, type FrameChunk } from './frames';
 
@@ -23,7 +21,7 @@ export class OnlineSession {
   private readonly rotation: LiveRotation;
   /** frames of the recording already handed out */
   private sentFrames = 0;
-  private finishedReport: MotionReport | null = null;
+  private finishedReport: SportReportOf | null = null;
 
   constructor(
     readonly setting: SportSetting,
@@ -44,22 +42,27 @@ export class OnlineSession {
     return this.simulation.time;
   }
 
-  /** The session is over: the dive ended in the water, or the time cap of a motion was reached. */
+  /** The session is over: the sport's end (in the water, stopped on the out-run), or the time cap of a motion. */
   get over(): boolean {
     return this.simulation.finished || this.simulation.time >= MAX_MOTION_SECONDS;
   }
 
   /** Applies an action now; returns the event, or throws with the reason it cannot follow. */
-  apply(action: DivingActionId, x: number, y: number): MotionEventData {
-    if (this.over) throw new Error('the dive is over');
+  apply(action: string, x: number, y: number): MotionEventData {
+    if (this.over) throw new Error(this.overWords);
     this.simulation.apply(action, x, y);
     const event = { t: this.simulation.time, action, x, y };
     this.events.push(event);
     return event;
   }
 
-  problemWith(action: DivingActionId): string | null {
-    return this.over ? 'the dive is over' : this.simulation.problemWith(action);
+  problemWith(action: string): string | null {
+    return this.over ? this.overWords : this.simulation.problemWith(action);
+  }
+
+  /** "the dive is over", "the jump is over": in the sport's words */
+  private get overWords(): string {
+    return `the ${sportOf(this.setting.sport).words.motion} is over`;
   }
 
   step(): void {
@@ -91,13 +94,21 @@ export class OnlineSession {
   stats(): LiveStats {
     const sim = this.simulation;
     let y = 0;
-    for (const l of sim.character.links) y += l.mass * l.body.position.y;
+    const v = [0, 0, 0];
+    for (const l of sim.character.links) {
+      y += l.mass * l.body.position.y;
+      v[0] += l.mass * l.body.velocity.x;
+      v[1] += l.mass * l.body.velocity.y;
+      v[2] += l.mass * l.body.velocity.z;
+    }
+    const mass = sim.character.totalMass;
     return {
       time: sim.time,
-      comHeight: y / sim.character.totalMass,
+      comHeight: y / mass - this.engine.live.heightReference(sim),
+      speed: Math.hypot(v[0], v[1], v[2]) / mass,
       somersaultDegrees: this.rotation.somersaultDegrees,
       twistDegrees: this.rotation.twistDegrees,
-      action: (this.events.at(-1)?.action ?? null) as DivingActionId | null,
+      action: this.events.at(-1)?.action ?? null,
       phase: this.engine.live.phase(sim),
     };
   }
@@ -111,14 +122,14 @@ export class OnlineSession {
     return chunk;
   }
 
-  /** The analysis of the dive, once it is over. */
-  report(): MotionReport {
+  /** The sport's report of the motion, once it is over. */
+  report(): SportReportOf {
     this.finishedReport ??= this.engine.report(
       this.simulation.recording,
       this.setting.environment,
       0,
       0,
-    ) as MotionReport;
+    ) as SportReportOf;
     return this.finishedReport;
   }
 }

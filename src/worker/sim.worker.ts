@@ -106,7 +106,7 @@ function handle(msg: ToWorker): void {
       sendClock(now);
       return;
     case 'apply': {
-      if (!session) return post({ type: 'refused', requestId: msg.requestId, reason: 'no dive started' });
+      if (!session) return post({ type: 'refused', requestId: msg.requestId, reason: 'no motion started' });
       const problem = session.problemWith(msg.action);
       if (problem) return post({ type: 'refused', requestId: msg.requestId, reason: problem });
       post({ type: 'applied', requestId: msg.requestId, event: session.apply(msg.action, msg.x, msg.y) });

@@ -26,7 +26,7 @@ describe('modes', () => {
   });
 
   it('shows the result card only once the view has drawn the entry while a recording plays', () => {
-    const report = { entryTime: 2.1 };
+    const report = { sport: 'diving', entryTime: 2.1 } as never;
     expect(resultCardShown(null, offline({}))).toBe(false);
     expect(resultCardShown(report, offline({ active: false }))).toBe(true);
     expect(resultCardShown(report, offline({ playing: true, drawnTime: 0 }))).toBe(false);

@@ -6,7 +6,7 @@ import {
   clockPaused,
   clockReported,
   clockStarted,
-  diveFinished,
+  motionFinished,
   eventApplied,
   padPressed,
   padPreviewed,
@@ -101,7 +101,7 @@ describe('the session store', () => {
     store.setState(standingReady({ t: 0, action: 'stand-forward', x: 0.5, y: 0 }));
     store.setState(clockStarted);
     const events = [{ t: 0, action: 'stand-forward' as const, x: 0.5, y: 0 }];
-    store.setState(diveFinished({ code: '101A' } as never, events));
+    store.setState(motionFinished({ code: '101A' } as never, events));
     expect(store.getState()).toMatchObject({ status: 'finished', events, report: { code: '101A' } });
   });
 });

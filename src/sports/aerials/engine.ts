@@ -4,6 +4,7 @@
  * runner does, judged by ./analysis.ts, with the thesis's landing cost (4.3.2) as the optimizer's
  * metric. Not registered in ENGINES yet: the app's sport chooser comes with that.
  */
+import { recordingHash } from '../../sim/recordingHash';
 import { runEventsUntil, stepOf } from '../runEvents';
 import type { Recording } from '../../sim/recording';
 import type { EngineEvent, SportEngine, SportSimulation } from '../engine';
@@ -25,6 +26,8 @@ export interface AerialsReport extends JumpAnalysis {
   readonly wallSeconds: number;
   /** events after the jump was over, not simulated */
   readonly eventsAfterTheEnd: number;
+  /** SHA-256 of the recorded states: the seam's report has it (share links, replays) */
+  readonly trajectoryHash: string;
 }
 
 /** s simulated after the last event if the jump is not over by then */
@@ -114,6 +117,7 @@ export const AERIALS_ENGINE: SportEngine<AerialsEnvironment, AerialsReport> = {
     duration: recording.duration,
     wallSeconds,
     eventsAfterTheEnd,
+    trajectoryHash: recordingHash(recording),
   }),
   metric: {
     label: 'landing cost',
@@ -142,5 +146,7 @@ export const AERIALS_ENGINE: SportEngine<AerialsEnvironment, AerialsReport> = {
     },
     // every skier is built facing +z, down the site
     facing: () => 1,
+    // the HUD's height is above the table, as a jump's height is told (analysis.ts heightAboveTable)
+    heightReference: (simulation) => asSkier(simulation).site.tableHeight,
   },
 };

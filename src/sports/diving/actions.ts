@@ -312,7 +312,7 @@ export const DIVING_ACTIONS: readonly DivingAction[] = [
   extend('straight-extend', 'straight extend', 'bring the arms straight over the head', -90),
 ];
 
-export const DIVING_ACTION_BY_ID: ReadonlyMap<DivingActionId, DivingAction> = new Map(
+export const DIVING_ACTION_BY_ID: ReadonlyMap<string, DivingAction> = new Map(
   DIVING_ACTIONS.map((a) => [a.id, a]),
 );
 
@@ -340,7 +340,7 @@ export function transitionProblem(
 }
 
 /** Why a sequence of actions is not a dive that can be simulated (null when it is). */
-export function sequenceProblem(ids: readonly DivingActionId[]): string | null {
+export function sequenceProblem(ids: readonly string[]): string | null {
   let previous: DivingAction | null = null;
   let facing: Facing | null = null;
   for (const [i, id] of ids.entries()) {

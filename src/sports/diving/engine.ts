@@ -88,5 +88,7 @@ export const DIVING_ENGINE: SportEngine<DivingEnvironment, MotionReport> = {
       return s.physics.world.contacts.length === 0 && s.pool.moments.touchdown === null;
     },
     facing: (simulation) => (asDive(simulation).facing === 'forward' ? 1 : -1),
+    // the water's surface is y = 0 (environment.ts)
+    heightReference: () => 0,
   },
 };

@@ -7,10 +7,14 @@
 import * as v from 'valibot';
 import { got, record } from '../../motion/schema';
 import type { SportDefinition } from '../sport';
+import type { SportMotionDocument } from '../../motion/v3';
 import { DIVING_ACTIONS, sequenceProblem } from './actions';
 import type { DivingActionId } from './actionIds';
 import type { PlatformHeight } from './environment';
 import { DIVER_LANDMARKS } from './landmarks';
+
+/** A motion document of a dive (what diving's own tools read: authoring, the bench, the gallery). */
+export type DivingMotion = SportMotionDocument<'diving'>;
 
 /** Where a dive happens: the platform's height. */
 export interface DivingEnvironment {
@@ -64,7 +68,7 @@ export const DIVING: SportDefinition<DivingEnvironment, DivingActionId> = {
   },
   actions: DIVING_ACTIONS,
   startActions: ['stand-forward', 'stand-backward'],
-  sequenceProblem: (ids) => sequenceProblem(ids as readonly DivingActionId[]),
+  sequenceProblem: (ids) => sequenceProblem(ids),
   landmarks: DIVER_LANDMARKS,
   words: {
     athlete: 'diver',
