@@ -5,7 +5,7 @@
  */
 import { AERIALS } from './aerials';
 import { DIVING } from './diving';
-import type { SportDefinition } from './sport';
+import type { SportAction, SportDefinition } from './sport';
 
 export const SPORTS = { diving: DIVING, aerials: AERIALS } as const;
 
@@ -17,6 +17,10 @@ export const isSportId = (id: unknown): id is SportId =>
 
 /** A sport's definition, with its types widened to the seam's (for code that serves every sport). */
 export const sportOf = (id: SportId): SportDefinition => SPORTS[id] as unknown as SportDefinition;
+
+/** One of a sport's actions by its id (undefined for an id the sport does not have). */
+export const actionOf = (sport: SportId, id: string): SportAction | undefined =>
+  sportOf(sport).actions.find((a) => a.id === id);
 
 /** A sport's environment type, from its definition. */
 export type EnvironmentOf<S extends SportId> = (typeof SPORTS)[S]['environment']['initial'];

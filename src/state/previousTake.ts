@@ -10,7 +10,7 @@
  */
 import { sameSetting, type SportSetting } from '../sports';
 import { createStore } from 'zustand/vanilla';
-import type { MotionReport } from '../analysis/report';
+import type { SportReportOf } from '../sports/engines';
 import type { MotionEventData } from '../worker/protocol';
 
 /** A whole recording: frameCount frames every `interval` s from t = 0, each bodies * 7 numbers. */
@@ -28,7 +28,7 @@ export interface Take {
   readonly setting: SportSetting;
   readonly events: readonly MotionEventData[];
   readonly recording: TakeRecording;
-  readonly report: MotionReport;
+  readonly report: SportReportOf;
 }
 
 /**

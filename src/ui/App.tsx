@@ -16,10 +16,13 @@ import { GalleryButton } from './gallery/GalleryButton';
 import { HelpMenu } from './help/HelpMenu';
 import { KeyboardHelp } from './help/KeyboardHelp';
 import { TryThisMenu } from './help/TryThisMenu';
+import { useSession } from './driverContext';
+import { sportOf } from '../sports';
 
 export function App({ minimal = false }: { minimal?: boolean }) {
   useShortcuts(minimal);
   const presentation = useStore(uiStore, (s) => s.presentation);
+  const sport = useSession((s) => s.setting.sport);
   const classes = ['app', minimal ? 'app-minimal' : '', presentation ? 'app-presentation' : '']
     .filter(Boolean)
     .join(' ');
@@ -27,7 +30,7 @@ export function App({ minimal = false }: { minimal?: boolean }) {
     <div className={classes}>
       <header className="topbar">
         <h1>
-          Animation Palette <span>platform diving</span>
+          Animation Palette <span>{sportOf(sport).title.toLowerCase()}</span>
         </h1>
         <TimeControls minimal={minimal} />
         <div className="menus">

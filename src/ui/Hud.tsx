@@ -1,5 +1,6 @@
 /**
- * The HUD over the 3D view: time, COM height, somersaults and twists so far, the current action;
+ * The HUD over the 3D view: time, the sport's live figures (src/ui/hudText.ts), somersaults and
+ * twists so far, the current action;
  * while a recording is replayed offline, the time at the cursor and the action in force there.
  */
 import { useOffline, useSession } from './driverContext';
@@ -17,7 +18,7 @@ export function Hud() {
     cursor: s.cursor,
     events: s.history.present,
   }));
-  const lines = offline ? replayHudLines(cursor, events) : hudLines(stats, standing, sportOf(sport));
+  const lines = offline ? replayHudLines(cursor, events, sportOf(sport)) : hudLines(stats, standing, sportOf(sport));
   return (
     <dl className="hud" aria-label="live numbers">
       {lines.map((l) => (

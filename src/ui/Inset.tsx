@@ -4,7 +4,7 @@
  * With a recording on the timeline it shows the selected event, else the one in force at the cursor.
  */
 import { useEffect, useState } from 'react';
-import { DIVING_ACTION_BY_ID } from '../sports/diving/actions';
+import { actionOf } from '../sports';
 import { insetSubject } from '../state/selectors';
 import { linkColor, PALETTE } from '../view/colors';
 import { useDriver, useOffline, useSession } from './driverContext';
@@ -25,7 +25,8 @@ export function Inset() {
   }));
   const subject = useSession((s) => insetSubject(s, offline));
   const [figure, setFigure] = useState<Figure | null>(null);
-  const action = subject ? DIVING_ACTION_BY_ID.get(subject.action) : undefined;
+  const sport = useSession((s) => s.setting.sport);
+  const action = subject ? actionOf(sport, subject.action) : undefined;
 
   const generation = useSession((s) => s.status !== 'loading');
   const actionId = subject?.action;

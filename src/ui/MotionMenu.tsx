@@ -5,6 +5,7 @@
  * was kept there).
  */
 import { useEffect, useRef } from 'react';
+import { sportOf } from '../sports';
 import { serializeMotion } from '../motion/document';
 import { useMotions, useOffline } from './driverContext';
 import { motionFileName } from './currentMotion';
@@ -68,7 +69,7 @@ export function MotionMenu() {
             <li key={`${r.savedAt}-${i}`}>
               <button type="button" onClick={() => void opener.open(r.motion, 'The recent motion')}>
                 {r.motion.meta.title ??
-                  `${r.motion.events.length} events, ${r.motion.environment.platform} m`}
+                  `${r.motion.events.length} events, ${sportOf(r.motion.sport).environment.label(r.motion.environment)}`}
                 <span className="muted"> · {new Date(r.savedAt).toLocaleString()}</span>
               </button>
             </li>

@@ -6,7 +6,7 @@
  * applies. Pointer events, so mouse, pen and touch all work; hovering previews the pose.
  */
 import { useEffect, useId, useState, type KeyboardEvent, type PointerEvent } from 'react';
-import type { DivingAction } from '../sports/diving/actions';
+import type { SportAction } from '../sports/sport';
 import type { PadPoint } from '../state/sessionStore';
 import {
   axisText,
@@ -26,7 +26,7 @@ export interface PadMark {
 }
 
 export interface PadProps {
-  action: DivingAction;
+  action: SportAction;
   /** what a press does in the present mode, in words */
   does: string;
   /** the guided first dive's point to press here, when this is the pad it waits for */

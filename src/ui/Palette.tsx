@@ -1,6 +1,7 @@
 /**
- * The palette: the twelve diving actions of table B.1 as pads, in the order a dive uses them, under
- * a line saying what a press does in the present mode. Live, a press applies the action now.
+ * The palette: the sport's actions as pads (diving's twelve of table B.1, aerials' fourteen of
+ * B.2), in the order a motion uses them, under a line saying what a press does in the present
+ * mode. Live, a press applies the action now.
  * With a recording on the timeline, the selected event's pad shows its point as a red crosshair
  * and a press there moves it; a press on another pad inserts its action at the cursor (a refused
  * one says why on the timeline); while the recording plays, a press pauses it first. The guided
@@ -10,7 +11,7 @@
  */
 import { useStore } from 'zustand';
 import { useShallow } from 'zustand/react/shallow';
-import { DIVING_ACTIONS } from '../sports/diving/actions';
+import { sportOf } from '../sports';
 import { interfaceMode } from '../state/selectors';
 import { useDriver, useOffline, useRefiner, useSession } from './driverContext';
 import { paletteAvailability } from './padAvailability';
@@ -27,13 +28,15 @@ export function Palette() {
   const driver = useDriver();
   const refiner = useRefiner();
   const guide = useGuide();
-  const { status, currentAction, facing, lastPressed, time } = useSession((s) => ({
+  const { status, events, setting, lastPressed, time } = useSession((s) => ({
     status: s.status,
-    currentAction: s.currentAction,
-    facing: s.facing,
+    events: s.events,
+    setting: s.setting,
     lastPressed: s.lastPressed,
     time: s.stats?.time ?? 0,
   }));
+  const sport = sportOf(setting.sport);
+  const { motion, athlete } = sport.words;
   const { offline, playing, cursor, selectedIndex, selected } = useOffline((s) => ({
     offline: s.active,
     playing: s.playing,
@@ -44,7 +47,7 @@ export function Palette() {
   const { step, shown } = useGuideState((s) => ({ step: s.step, shown: s.shown }));
   const mode = interfaceMode({ active: offline, playing });
   const guided = step?.kind === 'press' ? step : null;
-  const available = paletteAvailability({ status, currentAction, facing }, offline);
+  const available = paletteAvailability(sport, { status, events, setting }, offline);
   const gamepad = useStore(
     gamepadStore,
     useShallow((g) => ({
@@ -64,9 +67,11 @@ export function Palette() {
   const does = (id: string): string => {
     if (mode === 'live')
       return status === 'ready'
-        ? 'a stand begins the dive and starts the clock'
+        ? sport.startActions.includes(id)
+          ? `begins the ${motion} and starts the clock`
+          : `nothing yet: a ${motion} begins with its start`
         : status === 'finished'
-          ? 'nothing: the dive is over'
+          ? `nothing: the ${motion} is over`
           : `applies now, at ${time.toFixed(2)} s`;
     if (selected?.action === id) return 'moves the selected event to the point pressed';
     return mode === 'replay'
@@ -76,8 +81,8 @@ export function Palette() {
   const modeLine =
     mode === 'live'
       ? status === 'ready'
-        ? 'Live: press a stand to begin (or Start, from the stand shown); then each pad acts at once.'
-        : 'Live: a press acts on the diver now.'
+        ? `Live: press a start to begin (or Start, from the one shown); then each pad acts at once.`
+        : `Live: a press acts on the ${athlete} now.`
       : mode === 'replay'
         ? 'Replay: a press pauses the recording and inserts its action at that time.'
         : `Editing: a press inserts its action at ${cursor.toFixed(2)} s${selected ? '; on the selected event’s pad it moves that event' : ''}.`;
@@ -92,7 +97,7 @@ export function Palette() {
         </p>
       </div>
       <div className="pads">
-        {DIVING_ACTIONS.map((a) => (
+        {sport.actions.map((a) => (
           <Pad
             key={offline && selected?.action === a.id ? `${a.id}-event-${selectedIndex}` : a.id}
             action={a}

@@ -1,25 +1,22 @@
 /**
- * The result card at the end of a dive: the recognized dive number and name, DD, the entry's two
- * angles, each named for when it is measured (at first contact; through the water, RMS, with the
- * largest angle reached), one verdict on the entry from both, flight time, and what else made it
- * no valid dive; what to try, and the one change most likely to help as a button (Coaching);
- * while a motion is refined, the previous take's outcome beside this one
- * (TakeComparison). Every number and word comes from the report (src/analysis/report.ts) in the
- * vocabulary of src/analysis/entryWords.ts: the card computes no physics. It folds to its title
- * line, so the entry it reports can be watched again without the card over it; it appears only once
- * the entry is on screen (src/state/selectors.ts resultCardShown), and unfolded for each new
- * result. In the classroom view "Watch again" replays the recording (there are no pads to dive with).
+ * The result card at the end of a motion: its code and name on the title line, then the sport's
+ * own details (src/ui/results/: diving's entry, aerials' landing), what else went wrong, while a
+ * motion is refined the previous take's outcome beside this one (TakeComparison), and a button to
+ * go again. Every number and word comes from the report: the card computes no physics. It folds to
+ * its title line, so the outcome it reports can be watched again without the card over it; it
+ * appears only once the outcome is on screen (src/state/selectors.ts resultCardShown), and
+ * unfolded for each new result. In the classroom view "Watch again" replays the recording (there
+ * are no pads to go again with).
  */
 import { useEffect, useState } from 'react';
 import { resultCardShown } from '../state/selectors';
-import { isEntryFault } from '../analysis/entryVerdict';
-import { ENTRY_LABELS, contactText, maxText, verdictText, waterText } from '../analysis/entryWords';
+import { sportOf } from '../sports';
 import { useDriver, useOffline, useRefiner, useSession } from './driverContext';
 import { TakeComparison } from './TakeComparison';
-import { Coaching } from './Coaching';
+import { resultView } from './results';
 
-const fixed = (v: number | null, digits: number, unit: string) =>
-  v === null ? '–' : `${v.toFixed(digits)} ${unit}`;
+/** "Dive", "Jump": the sport's word for its motion, as a button's first word */
+const capitalized = (word: string) => word.charAt(0).toUpperCase() + word.slice(1);
 
 export function ResultCard({ minimal = false }: { minimal?: boolean }) {
   const driver = useDriver();
@@ -27,36 +24,37 @@ export function ResultCard({ minimal = false }: { minimal?: boolean }) {
   const report = useSession((s) => s.report);
   const shown = useOffline((o) => resultCardShown(report, o));
   const [folded, setFolded] = useState(false);
-  // each new result opens unfolded: a fold is for the dive it was made on, and the next dive's
-  // entry is watched with the card arriving after it
+  // each new result opens unfolded: a fold is for the motion it was made on, and the next one's
+  // outcome is watched with the card arriving after it
   useEffect(() => setFolded(false), [report]);
   if (!report || !shown) return null;
-  const verdict = report.entryVerdict;
-  // why the takeoff was not a real one (src/analysis/takeoff.ts), null for a real takeoff
-  const takeoff = report.takeoff?.problem ?? null;
-  // beside the entry's verdict: a takeoff that was none, and the analysis's reason the dive is no
-  // valid one (e.g. "flat on the front" names the side)
-  // (what to try is the coaching's, under the list)
+  const words = sportOf(report.sport).words;
+  const view = resultView(report);
   const faults = [
-    ...(takeoff ? [{ key: 'takeoff', words: takeoff }] : []),
+    ...view.faults(report),
     ...(report.eventsAfterTheEnd > 0
       ? [
           {
             key: 'after-the-end',
-            words: `${report.eventsAfterTheEnd} event${report.eventsAfterTheEnd === 1 ? '' : 's'} after the end of the dive (not simulated)`,
+            words: `${report.eventsAfterTheEnd} event${report.eventsAfterTheEnd === 1 ? '' : 's'} after the end of the ${words.motion} (not simulated)`,
           },
         ]
       : []),
-    ...(report.problem && report.problem !== takeoff ? [{ key: 'problem', words: report.problem }] : []),
   ];
   return (
-    <section className="result-card" aria-label="result" data-valid={report.valid} data-folded={folded}>
+    <section
+      className="result-card"
+      aria-label="result"
+      data-sport={report.sport}
+      data-valid={view.valid(report)}
+      data-folded={folded}
+    >
       <h2>
-        <span className="dive-code" data-testid="dive-code">
-          {report.code ?? 'no dive number'}
+        <span className="motion-code" data-testid="motion-code">
+          {report.code ?? `no ${words.motion} code`}
         </span>{' '}
-        {/* an invalid dive's reason is listed under "what went wrong" below, once */}
-        <span className="dive-name">{report.valid ? report.name : 'not a valid dive'}</span>
+        {/* a failed motion's reason is listed under "what went wrong" below, once */}
+        <span className="motion-name">{view.title(report)}</span>
         <button
           type="button"
           className="fold"
@@ -69,49 +67,7 @@ export function ResultCard({ minimal = false }: { minimal?: boolean }) {
         </button>
       </h2>
       <div id="result-details" hidden={folded}>
-        <dl>
-          <div>
-            <dt>DD</dt>
-            <dd>{report.dd === null ? '–' : report.dd.toFixed(1)}</dd>
-          </div>
-          <div data-entry="contact">
-            <dt>{ENTRY_LABELS.contact}</dt>
-            <dd>{contactText(report.entryAngle, report.entryContactSense)}</dd>
-          </div>
-          <div data-entry="water">
-            <dt>{ENTRY_LABELS.water}</dt>
-            <dd>{waterText(report.entryRmsAngle, report.entrySense)}</dd>
-          </div>
-          <div data-entry="max">
-            <dt>{ENTRY_LABELS.max}</dt>
-            <dd>{maxText(report.entryMaxAngle)}</dd>
-          </div>
-          <div>
-            <dt>flight time</dt>
-            <dd>{fixed(report.flightTime, 2, 's')}</dd>
-          </div>
-          <div>
-            <dt>peak COM height</dt>
-            <dd>{fixed(report.maxHeight, 2, 'm')}</dd>
-          </div>
-          {report.takeoff && (
-            <div className="takeoff-figures" data-testid="takeoff-figures">
-              <dt>takeoff</dt>
-              <dd>
-                {`${report.takeoff.verticalSpeed.toFixed(1)} m/s up, rose ${report.takeoff.rise.toFixed(2)} m; `}
-                {`peak push ${report.takeoff.peakForce.toFixed(1)} body weights, `}
-                {`${Math.round(report.takeoff.soleVerticalShare * 100)} % from the soles`}
-              </dd>
-            </div>
-          )}
-        </dl>
-        <p
-          className={`verdict ${isEntryFault(verdict) || verdict === null ? 'verdict-bad' : 'verdict-good'}`}
-          data-testid="entry-verdict"
-          data-verdict={verdict ?? 'none'}
-        >
-          {verdict === null ? 'No water entry.' : verdictText(verdict)}
-        </p>
+        <view.Details report={report} />
         {faults.length > 0 && (
           <ul className="verdict verdict-bad" aria-label="what went wrong">
             {faults.map((f) => (
@@ -121,7 +77,7 @@ export function ResultCard({ minimal = false }: { minimal?: boolean }) {
             ))}
           </ul>
         )}
-        {!minimal && <Coaching report={report} />}
+        {!minimal && view.Advice && <view.Advice report={report} />}
         <TakeComparison />
         {minimal ? (
           <button type="button" className="primary" onClick={() => refiner.playFromStart()}>
@@ -129,7 +85,7 @@ export function ResultCard({ minimal = false }: { minimal?: boolean }) {
           </button>
         ) : (
           <button type="button" className="primary" onClick={() => void driver.restart()}>
-            Dive again
+            {capitalized(words.motion)} again
           </button>
         )}
       </div>

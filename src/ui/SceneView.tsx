@@ -1,9 +1,9 @@
 /**
  * The 3D view: a canvas that fills its box, the render loop on it, and over it the HUD, the
- * inset, the camera presets, the notices and, once the diver is in the water, the result card.
+ * inset, the sport's cameras, the notices and, once the outcome is on screen, the result card.
  */
 import { useEffect, useRef } from 'react';
-import { CAMERA_PRESETS } from '../view';
+import { sportOf } from '../sports';
 import { useDriver, useRefiner, useSession } from './driverContext';
 import { Hud } from './Hud';
 import { Inset } from './Inset';
@@ -16,6 +16,12 @@ export function SceneView({ minimal = false }: { minimal?: boolean }) {
   const refiner = useRefiner();
   const canvasRef = useRef<HTMLCanvasElement>(null);
   const camera = useSession((s) => s.camera);
+  const sport = sportOf(useSession((s) => s.setting.sport));
+  const cameras = sport.cameras;
+  // another sport may not have the camera in use (aerials has no orbit): its first camera instead
+  useEffect(() => {
+    if (!cameras.some((c) => c.id === camera)) driver.store.setState({ camera: cameras[0].id });
+  }, [driver, camera, cameras]);
 
   useEffect(() => {
     const canvas = canvasRef.current;
@@ -54,19 +60,24 @@ export function SceneView({ minimal = false }: { minimal?: boolean }) {
 
   return (
     <section className="stage" aria-label="3D view">
-      <canvas ref={canvasRef} className="scene-canvas" aria-label="the diver on the tower, 3D view" />
+      <canvas
+        ref={canvasRef}
+        className="scene-canvas"
+        aria-label={`the ${sport.words.athlete} at the venue, 3D view`}
+      />
       <Hud />
       <Inset />
       <div className="camera-presets" role="group" aria-label="camera">
-        {CAMERA_PRESETS.map((c) => (
+        {cameras.map((c) => (
           <button
-            key={c}
+            key={c.id}
             type="button"
             className="toggle"
-            aria-pressed={camera === c}
-            onClick={() => driver.store.setState({ camera: c })}
+            aria-pressed={camera === c.id}
+            title={c.label}
+            onClick={() => driver.store.setState({ camera: c.id })}
           >
-            {c}
+            {c.id}
           </button>
         ))}
       </div>

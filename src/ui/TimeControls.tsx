@@ -2,14 +2,15 @@
  * The time controls, for the mode the page is in (src/state/selectors.ts interfaceMode). Live:
  * Start, Pause/Resume, Step and Restart act on the simulation. With a recording on the timeline
  * (replay or editing): one Play/Pause for the recording, a frame back and on, Loop, and "New live
- * dive"; Start is not there, so nothing starts a live simulation under a replay. The speeds (1x to
- * 0.1x) and the platform in both. The page-wide keys (Alt+K, Alt+L, Alt+J, Alt+R, `?`) come from
+ * dive" (in the sport's word); Start is not there, so nothing starts a live simulation under a
+ * replay. The speeds (1x to 0.1x), the sport and its environment (5 m / 10 m, small / big kicker)
+ * in both. The page-wide keys (Alt+K, Alt+L, Alt+J, Alt+R, `?`) come from
  * the one list of shortcuts (src/ui/shortcuts.ts), which the keyboard help shows.
  */
 import { useEffect } from 'react';
 import { canPause, canStart, canStep, interfaceMode, type InterfaceMode } from '../state/selectors';
 import { SPEEDS } from '../state/sessionStore';
-import { sameSetting, sportOf, type SportSetting } from '../sports';
+import { sameSetting, SPORT_IDS, sportOf, type SportSetting } from '../sports';
 import type { EnvironmentChoice } from '../sports/sport';
 import { uiStore } from '../state/uiStore';
 import { useDriver, useOffline, useRefiner, useSession } from './driverContext';
@@ -18,11 +19,13 @@ import type { OfflineRefiner } from './offlineRefiner';
 import { shortcutCommand, type ShortcutCommand } from './shortcuts';
 
 /** The mode's name and what the pads do in it, for the badge in the top bar. */
-export const MODE_WORDS: Readonly<Record<InterfaceMode, { name: string; says: string }>> = {
-  live: { name: 'Live', says: 'the pads act on the diver now' },
+export const modeWords = (
+  athlete: string,
+): Readonly<Record<InterfaceMode, { name: string; says: string }>> => ({
+  live: { name: 'Live', says: `the pads act on the ${athlete} now` },
   replay: { name: 'Replay', says: 'a pad press pauses and inserts there' },
   editing: { name: 'Editing', says: 'a pad press inserts at the cursor' },
-};
+});
 
 /**
  * Carries out a page-wide shortcut in the present mode. `minimal`: the classroom interface, which
@@ -91,6 +94,7 @@ export function TimeControls({ minimal = false }: { minimal?: boolean }) {
   const sport = sportOf(s.setting.sport);
   const o = useOffline((o) => ({ active: o.active, playing: o.playing, loop: o.loop }));
   const mode = interfaceMode(o);
+  const MODE_WORDS = modeWords(sport.words.athlete);
 
   return (
     <div className="time-controls" role="toolbar" aria-label="time controls">
@@ -99,7 +103,7 @@ export function TimeControls({ minimal = false }: { minimal?: boolean }) {
         <span className="mode-says">{MODE_WORDS[mode].says}</span>
       </p>
       {mode === 'live' ? (
-        <div className="group" role="group" aria-label="live dive">
+        <div className="group" role="group" aria-label={`live ${sport.words.motion}`}>
           <button type="button" className="primary" disabled={!s.start} onClick={() => driver.run()}>
             Start
           </button>
@@ -183,10 +187,10 @@ export function TimeControls({ minimal = false }: { minimal?: boolean }) {
               type="button"
               disabled={s.loading}
               aria-keyshortcuts="Alt+R"
-              title="a new live dive (Alt+R)"
+              title={`a new live ${sport.words.motion} (Alt+R)`}
               onClick={() => void driver.restart()}
             >
-              New live dive
+              New live {sport.words.motion}
             </button>
           )}
         </div>
@@ -202,13 +206,33 @@ export function TimeControls({ minimal = false }: { minimal?: boolean }) {
       />
       {!minimal && (
         <ToggleGroup
+          label="sport"
+          toggles={SPORT_IDS.map((id) => ({
+            key: id,
+            // the id is the short name that fits the top bar; the title says it in full
+            label: id,
+            pressed: s.setting.sport === id,
+            disabled: s.loading,
+            title:
+              s.setting.sport === id
+                ? sportOf(id).title
+                : `${sportOf(id).title}: a new live ${sportOf(id).words.motion}`,
+            onClick: () => void driver.setSport(id),
+          }))}
+        />
+      )}
+      {!minimal && (
+        <ToggleGroup
           label={sport.words.environment}
           toggles={(
             sport.environment.choices as readonly EnvironmentChoice<SportSetting['environment']>[]
           ).map((choice) => ({
             key: choice.label,
             label: choice.label,
-            pressed: sameSetting(s.setting, { sport: s.setting.sport, environment: choice.environment }),
+            pressed: sameSetting(s.setting, {
+              sport: s.setting.sport,
+              environment: choice.environment,
+            } as SportSetting),
             disabled: s.loading,
             title: mode === 'live' ? undefined : `a new live ${sport.words.motion} on ${choice.label}`,
             onClick: () => void driver.setEnvironment(choice.environment),

@@ -7,8 +7,8 @@
  * cursor scrubs, nothing edits the motion.
  */
 import { useEffect, useRef, useState, type KeyboardEvent, type PointerEvent } from 'react';
-import { DIVING_ACTION_BY_ID } from '../sports/diving/actions';
-import { useOffline, useRefiner } from './driverContext';
+import { actionOf } from '../sports';
+import { useOffline, useRefiner, useSession } from './driverContext';
 import { cursorAfterKey, labelPlaces, retimeStep, secondsText, timeAtX, trackPercent } from './timelineMath';
 
 /** px: a marker's height, and each lane of labels over the markers */
@@ -23,6 +23,7 @@ export function TimelineTrack({ readOnly = false }: { readOnly?: boolean }) {
     cursor: s.cursor,
     duration: s.duration,
   }));
+  const sport = useSession((s) => s.setting.sport);
   const trackRef = useRef<HTMLDivElement>(null);
   /** the marker being dragged and where it is now (committed on release) */
   const [drag, setDrag] = useState<{ index: number; t: number } | null>(null);
@@ -37,7 +38,7 @@ export function TimelineTrack({ readOnly = false }: { readOnly?: boolean }) {
   }, []);
   const labels = events.map((e, i) => ({
     t: drag?.index === i ? drag.t : e.t,
-    text: DIVING_ACTION_BY_ID.get(e.action)?.label ?? e.action,
+    text: actionOf(sport, e.action)?.label ?? e.action,
   }));
   const places = labelPlaces(labels, duration, width);
   const lanes = places.reduce((n, p) => Math.max(n, p.lane + 1), 1);
@@ -120,8 +121,8 @@ export function TimelineTrack({ readOnly = false }: { readOnly?: boolean }) {
       ))}
       {events.map((e, i) => {
         const t = drag?.index === i ? drag.t : e.t;
-        const label = DIVING_ACTION_BY_ID.get(e.action)?.label ?? e.action;
-        const stage = DIVING_ACTION_BY_ID.get(e.action)?.stage ?? 'stand';
+        const label = actionOf(sport, e.action)?.label ?? e.action;
+        const stage = actionOf(sport, e.action)?.stage ?? 'unknown';
         if (readOnly)
           return (
             <span

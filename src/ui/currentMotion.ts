@@ -1,5 +1,5 @@
 /**
- * The motion on the timeline as a motion document (version 2): its platform and events, and in
+ * The motion on the timeline as a motion document (the latest version): its sport, environment and events, and in
  * meta its own words (title, author, when it was created: kept from the motion opened, through
  * edits, exports and shares), the simulator and the trajectory hash of the recording on screen, so
  * whoever opens it can tell whether their replay is the same dive; and the name of its exported file.
@@ -21,13 +21,14 @@ export function motionDocument(
     version: MOTION_VERSION,
     sport: setting.sport,
     environment: setting.environment,
-    events: events.map(({ t, action, x, y }) => ({ t, action, x, y })),
+    // the events are the sport's (the worker applied them, the timeline checked them by its rule)
+    events: events.map(({ t, action, x, y }) => ({ t, action, x, y })) as MotionDocument['events'],
     meta: {
       ...wordsOf(words),
       simulator: SIMULATOR,
       ...(trajectoryHash ? { trajectoryHash } : {}),
     },
-  };
+  } as MotionDocument;
 }
 
 /** A motion's name for its files: its title in lowercase words, else "motion". */

@@ -1,8 +1,11 @@
-/** The HUD's numbers in words: time, centre-of-mass height, rotation in half turns and degrees. */
-import { DIVING_ACTION_BY_ID } from '../sports/diving/actions';
+/**
+ * The HUD's numbers in words, in each sport's own figures: time, the centre of mass's height (a
+ * diver's above the water, a skier's above the table) or a skier's speed in km/h, rotation in half
+ * turns and degrees, the action and the phase.
+ */
 import type { LiveStats } from '../worker/protocol';
 import type { SportDefinition } from '../sports/sport';
-import type { DivingActionId } from '../sports/diving/actionIds';
+import type { SportId } from '../sports';
 
 export interface HudLine {
   readonly label: string;
@@ -17,6 +20,19 @@ export function rotationText(degrees: number, positive: string, negative: string
   return `${halves.toFixed(1)} half turns (${deg}°${direction})`;
 }
 
+const metres = (v: number) => (Number.isFinite(v) ? `${v.toFixed(2)} m` : '–');
+/** km/h from m/s: how skiers' speeds are told */
+const kmh = (v: number) => (Number.isFinite(v) ? `${(v * 3.6).toFixed(1)} km/h` : '–');
+
+/** The live figures each sport shows between the time and the rotation, in its words and units. */
+const SPORT_FIGURES: Readonly<Record<SportId, readonly ((s: LiveStats) => HudLine)[]>> = {
+  diving: [(s) => ({ label: 'COM height', value: metres(s.comHeight) })],
+  aerials: [
+    (s) => ({ label: 'speed', value: kmh(s.speed) }),
+    (s) => ({ label: 'height above the table', value: metres(s.comHeight) }),
+  ],
+};
+
 /**
  * The HUD's lines in the sport's words; `standing`: the clock has not started (the worker's phase
  * is not measured yet: the athlete stands ready, the sport's first phase).
@@ -26,6 +42,7 @@ export function hudLines(stats: LiveStats | null, standing: boolean, sport: Spor
   const s = stats ?? {
     time: 0,
     comHeight: NaN,
+    speed: NaN,
     somersaultDegrees: 0,
     twistDegrees: 0,
     action: null,
@@ -34,7 +51,7 @@ export function hudLines(stats: LiveStats | null, standing: boolean, sport: Spor
   const label = (id: string | null) => (id && sport.actions.find((a) => a.id === id)?.label) ?? '–';
   return [
     { label: 'time', value: `${s.time.toFixed(2)} s` },
-    { label: 'COM height', value: Number.isFinite(s.comHeight) ? `${s.comHeight.toFixed(2)} m` : '–' },
+    ...SPORT_FIGURES[sport.id as SportId].map((figure) => figure(s)),
     { label: 'somersaults', value: rotationText(s.somersaultDegrees, 'forward', 'back') },
     { label: 'twists', value: rotationText(s.twistDegrees, 'anticlockwise', 'clockwise') },
     { label: 'action', value: label(s.action) },
@@ -48,11 +65,12 @@ export function hudLines(stats: LiveStats | null, standing: boolean, sport: Spor
  */
 export function replayHudLines(
   cursor: number,
-  events: readonly { t: number; action: DivingActionId }[],
+  events: readonly { t: number; action: string }[],
+  sport: SportDefinition,
 ): HudLine[] {
-  let action: DivingActionId | null = null;
+  let action: string | null = null;
   for (const e of events) if (e.t <= cursor + 1e-9) action = e.action;
-  const label = action === null ? '–' : (DIVING_ACTION_BY_ID.get(action)?.label ?? action);
+  const label = action === null ? '–' : (sport.actions.find((a) => a.id === action)?.label ?? action);
   return [
     { label: 'time', value: `${cursor.toFixed(2)} s` },
     { label: 'action', value: label },
@@ -71,5 +89,5 @@ export function slowdownText(asked: number, achieved: number): string {
     speed(achieved) === speed(asked)
       ? `This machine fell behind for a moment at ${speed(asked)}.`
       : `This machine cannot keep up: the simulation runs at ${speed(achieved)} instead of ${speed(asked)}.`;
-  return `${lead} Simulated time is not skipped; the dive is just slower. A slower speed may run smoothly.`;
+  return `${lead} Simulated time is not skipped; the motion is just slower. A slower speed may run smoothly.`;
 }

@@ -72,7 +72,7 @@ export async function exportRecordingAs(
   const film = () => {
     const view = driver.view as DiveRenderLoop | null;
     const camera = view?.scene.camera;
-    const entry = driver.entryWatch?.entry;
+    const entry = driver.impactWatch?.impact;
     return {
       setting: request.setting,
       camera: request.camera,

@@ -11,13 +11,12 @@ import type { MotionEventData } from '../worker/protocol';
 import { FRAME_BODY_STRIDE } from '../worker/protocol';
 import type { OfflineStore } from '../state/offlineStore';
 import type { PadPoint, SessionStore } from '../state/sessionStore';
-import { sameSetting, sportOf, type SportSetting } from '../sports';
+import { sameSetting, type SportSetting } from '../sports';
 import { canRedo, canUndo, dropped, historyOf, recorded, redone, undone } from '../state/history';
 import { inserted, removed, repointed, retimed, sameEvents, type EditResult } from '../state/timelineEdits';
 import { outcomeTime } from '../sports/outcome';
 import { createTakeStore, tookRecording, type TakeCause } from '../state/previousTake';
-import { EntryWatch } from './entryWatch';
-import type { OnlineSessionDriver } from './onlineSession';
+import { impactWatchFor, type OnlineSessionDriver } from './onlineSession';
 import { Playhead } from './playhead';
 import type { MotionWords } from '../motion/document';
 
@@ -157,15 +156,15 @@ export class OfflineRefiner {
     return true;
   }
 
-  /** The whole recording into the view's frame buffer and a new water-entry watch (the splash); the report in. */
+  /** The whole recording into the view's frame buffer and a new impact watch (the splash, the spray); the report in. */
   private showRecording(answer: Extract<ResimulationAnswer, { type: 'resimulated' }>): void {
     const { online } = this;
     if (!online.frames || online.frames.bodies !== answer.geometry.length) online.adopt(answer.geometry);
     online.frames!.clear();
     online.frames!.push(0, this.frameInterval, answer.frameCount, this.states);
-    const watch = new EntryWatch(answer.geometry, sportOf(this.session.getState().setting.sport).landmarks);
+    const watch = impactWatchFor(answer.geometry, this.session.getState().setting);
     watch.push(0, this.frameInterval, answer.frameCount, this.states);
-    online.entryWatch = watch;
+    online.impactWatch = watch;
     this.session.setState({ report: answer.report });
   }
 

@@ -1,12 +1,10 @@
 /**
  * The online session's driver: connects the worker's client to the store and keeps the frames.
- * It turns the user's commands (press a pad, start, pause, step, restart, speed, platform) into
- * worker commands and the worker's answers into store updates; streamed frames go into a
- * FrameBuffer (and the water-entry watch) that the render loop samples, never into the store.
+ * It turns the user's commands (press a pad, start, pause, step, restart, speed, sport and
+ * environment) into worker commands and the worker's answers into store updates; streamed frames
+ * go into a FrameBuffer (and the impact watch) that the render loop samples, never into the store.
  */
-import { sportOf, type SportSetting } from '../sports';
-import { DIVING_ACTION_BY_ID } from '../sports/diving/actions';
-import type { DivingActionId } from '../sports/diving/actionIds';
+import { actionOf, SPORTS, sportOf, type SportId, type SportSetting } from '../sports';
 import type { LinkGeometry } from '../sim/character/geometry';
 import type { SimulationClient } from '../worker/client';
 import type { LiveStats, MotionEventData } from '../worker/protocol';
@@ -24,20 +22,36 @@ import {
   speedChosen,
   standingReady,
 } from '../state/sessionUpdates';
-import { EntryWatch } from './entryWatch';
+import { ImpactWatch } from './impactWatch';
+import { venueOf } from '../view';
 
 /** ms one Step advances: two frames, about one display frame at 1x */
 export const STEP_MS = 16;
-/** the stand a dive starts with when Start is pressed before any stand */
-export const DEFAULT_FIRST: MotionEventData = { t: 0, action: 'stand-forward', x: 0.5, y: 0 };
+/**
+ * Where on its pad the start a motion begins with when Start is pressed before any start action:
+ * a diver stands in the middle of the lean, arms down; a skier starts from the lowest start (the
+ * single's, the gentlest first jump), arms low
+ */
+export const DEFAULT_START_POINT: Readonly<Record<SportId, PadPoint>> = {
+  diving: { x: 0.5, y: 0 },
+  aerials: { x: 0, y: 0.3 },
+};
 /** s of frames kept for the view (a dive is shorter; the ring bounds memory either way) */
 const FRAME_SECONDS = 65;
+
+/** The impact watch of a setting: its sport's landmarks on its venue's surface. */
+export const impactWatchFor = (geometry: readonly LinkGeometry[], setting: SportSetting): ImpactWatch =>
+  new ImpactWatch(
+    geometry,
+    sportOf(setting.sport).landmarks,
+    venueOf(setting.sport).impactSurface(setting.environment),
+  );
 
 export class OnlineSessionDriver {
   /** the current dive's frames, for the render loop; replaced when the diver changes */
   frames: FrameBuffer | null = null;
   geometry: readonly LinkGeometry[] | null = null;
-  entryWatch: EntryWatch | null = null;
+  impactWatch: ImpactWatch | null = null;
   /** bumped on every new session, so the view knows to set the diver again */
   generation = 0;
   /** the mounted 3D view's loop (for the test hook: the simulated time on screen) */
@@ -47,7 +61,7 @@ export class OnlineSessionDriver {
   private starting: Promise<void> = Promise.resolve();
   private previewInFlight = false;
   private waitingPreview: {
-    action: DivingActionId;
+    action: string;
     point: PadPoint;
     resolve: (states: Float32Array | null) => void;
   } | null = null;
@@ -61,7 +75,7 @@ export class OnlineSessionDriver {
       client.on('ready', (m) => this.adopt(m.geometry)),
       client.on('frames', (m) => {
         this.frames?.push(m.t0, m.interval, m.count, m.states);
-        this.entryWatch?.push(m.t0, m.interval, m.count, m.states);
+        this.impactWatch?.push(m.t0, m.interval, m.count, m.states);
       }),
       client.on('clock', (m) => set(clockReported(m, performance.now()))),
       client.on('finished', (m) => set(motionFinished(m.report, m.events))),
@@ -69,11 +83,11 @@ export class OnlineSessionDriver {
     );
   }
 
-  /** A new diver (a new session or an opened motion): empty frames, a new water-entry watch. */
+  /** A new athlete (a new session or an opened motion): empty frames, a new impact watch. */
   adopt(geometry: readonly LinkGeometry[]): void {
     this.geometry = geometry;
     this.frames = new FrameBuffer(geometry.length, FRAME_SECONDS);
-    this.entryWatch = new EntryWatch(geometry, sportOf(this.state.setting.sport).landmarks);
+    this.impactWatch = impactWatchFor(geometry, this.state.setting);
     this.generation++;
   }
 
@@ -81,9 +95,12 @@ export class OnlineSessionDriver {
     return this.store.getState();
   }
 
-  /** A new dive in `setting` with the athlete standing after `first`; the clock waits. */
+  /** A new motion in `setting` with the athlete standing after `first`; the clock waits. */
   restart(setting: SportSetting = this.state.setting, first?: MotionEventData): Promise<void> {
-    const stand = first ?? this.state.events[0] ?? this.firstStand();
+    const now = this.state.events[0];
+    // the motion's own start again, if the new setting allows it (another kicker has another start)
+    const again = now && sportOf(setting.sport).sequenceProblem([now.action], setting.environment) === null;
+    const stand = first ?? (setting.sport === this.state.setting.sport && again ? now : this.firstStand(setting));
     this.store.setState(restarting(setting));
     this.starting = this.client.start(setting, { ...stand, t: 0 }).then(() => {
       this.client.setSpeed(this.state.speed);
@@ -92,15 +109,28 @@ export class OnlineSessionDriver {
     return this.starting;
   }
 
-  /** The stand forward at its last pressed point, else the default. */
-  private firstStand(): MotionEventData {
-    const p = this.state.lastPressed['stand-forward'];
-    return p ? { t: 0, action: 'stand-forward', ...p } : DEFAULT_FIRST;
+  /**
+   * The setting's first start action the environment allows (a diver's stand forward, the start
+   * for the kicker), at its last pressed point, else at the sport's default point.
+   */
+  private firstStand(setting: SportSetting): MotionEventData {
+    const sport = sportOf(setting.sport);
+    const action =
+      sport.startActions.find((id) => sport.sequenceProblem([id], setting.environment) === null) ??
+      sport.startActions[0];
+    const p = this.state.lastPressed[action] ?? DEFAULT_START_POINT[setting.sport];
+    return { t: 0, action, x: p.x, y: p.y };
   }
 
-  /** A new dive in another environment of the same sport (one of its definition's choices). */
+  /** A new motion in another environment of the same sport (one of its definition's choices). */
   setEnvironment(environment: SportSetting['environment']): Promise<void> {
-    return this.restart({ sport: this.state.setting.sport, environment });
+    return this.restart({ sport: this.state.setting.sport, environment } as SportSetting);
+  }
+
+  /** A new motion of another sport, in its initial environment. */
+  setSport(sport: SportId): Promise<void> {
+    if (sport === this.state.setting.sport) return this.starting;
+    return this.restart({ sport, environment: SPORTS[sport].environment.initial } as SportSetting);
   }
 
   /** Start the clock of a diver standing ready, or resume a paused dive. */
@@ -131,7 +161,8 @@ export class OnlineSessionDriver {
     this.store.setState(clockPaused);
     const reached = new Promise<LiveStats>((resolve) => {
       const off = this.client.on('clock', (m) => {
-        if (m.stats.time >= target - 1e-6 || m.stats.phase === 'water') {
+        // or the motion ended before the target (the worker steps no further)
+        if (m.stats.time >= target - 1e-6 || m.stats.phase === this.endPhase) {
           off();
           resolve(m.stats);
         }
@@ -139,6 +170,12 @@ export class OnlineSessionDriver {
     });
     this.client.step(ms);
     return reached;
+  }
+
+  /** the sport's last live phase ("water", "landed"): the motion is over there */
+  private get endPhase(): string {
+    const phases = Object.keys(sportOf(this.state.setting.sport).words.phases);
+    return phases[phases.length - 1];
   }
 
   setSpeed(speed: Speed): void {
@@ -150,7 +187,7 @@ export class OnlineSessionDriver {
    * A press on a pad at `point`: a stand on a diver standing ready begins the dive with that stand
    * and starts the clock; otherwise the action is applied at the current simulated time.
    */
-  async press(action: DivingActionId, point: PadPoint): Promise<void> {
+  async press(action: string, point: PadPoint): Promise<void> {
     await this.starting;
     const { status } = this.state;
     const set = this.store.setState;
@@ -165,14 +202,17 @@ export class OnlineSessionDriver {
     }
     const answer = await this.client.apply(action, point.x, point.y);
     if ('event' in answer) set(eventApplied(answer.event));
-    else set(failed(`"${DIVING_ACTION_BY_ID.get(action)?.label ?? action}" was refused: ${answer.reason}`));
+    else {
+      const label = actionOf(this.state.setting.sport, action)?.label ?? action;
+      set(failed(`"${label}" was refused: ${answer.reason}`));
+    }
   }
 
   /**
    * The target pose of `action` at `point` for the inset: previews are coalesced (one in flight;
    * a newer request replaces a waiting one, whose promise resolves with null).
    */
-  previewPose(action: DivingActionId, point: PadPoint): Promise<Float32Array | null> {
+  previewPose(action: string, point: PadPoint): Promise<Float32Array | null> {
     return new Promise((resolve) => {
       this.waitingPreview?.resolve(null);
       this.waitingPreview = { action, point, resolve };

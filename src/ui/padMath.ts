@@ -3,7 +3,7 @@
  * how the arrow keys move the point, and how an axis reads in words and units
  * ("x: waist bend 0..60 deg").
  */
-import { paramValue, type ActionParam } from '../sports/diving/actions';
+import { axisValue, type ActionAxis } from '../sports/sport';
 import type { PadPoint } from '../state/sessionStore';
 
 /** arrow-key step on a pad, and with Shift */
@@ -75,21 +75,21 @@ const formatNumber = (v: number): string => {
 };
 
 /** "x: waist bend 0..60 deg", or "x: not used" for an action without that parameter. */
-export function axisText(axis: 'x' | 'y', param: ActionParam | null): string {
+export function axisText(axis: 'x' | 'y', param: ActionAxis | null): string {
   if (!param) return `${axis}: not used`;
   return `${axis}: ${param.meaning} ${formatNumber(param.from)}..${formatNumber(param.to)} ${param.unit}`;
 }
 
 /** A parameter's value at u in words, e.g. "24 deg" (null without the parameter). */
-export function valueText(param: ActionParam | null, u: number): string | null {
+export function valueText(param: ActionAxis | null, u: number): string | null {
   if (!param) return null;
-  const v = paramValue(param, u);
+  const v = axisValue(param, u);
   const digits = param.unit === 's' ? 2 : 0;
   return `${formatNumber(Number(v.toFixed(digits)))} ${param.unit}`;
 }
 
 /** A point in words: "x 24 deg, y 0.3 s" (the used axes only). */
-export function pointText(point: PadPoint, x: ActionParam | null, y: ActionParam | null): string {
+export function pointText(point: PadPoint, x: ActionAxis | null, y: ActionAxis | null): string {
   const parts = [x && `x ${valueText(x, point.x)}`, y && `y ${valueText(y, point.y)}`].filter(
     (p): p is string => !!p,
   );

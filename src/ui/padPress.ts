@@ -3,7 +3,6 @@
  * offline (the timeline shown) it moves the selected event's point if the event is of this action,
  * else inserts the action at the cursor; a recording playing is paused first.
  */
-import type { DivingActionId } from '../sports/diving/actionIds';
 import type { PadPoint } from '../state/sessionStore';
 import type { OnlineSessionDriver } from './onlineSession';
 import type { OfflineRefiner } from './offlineRefiner';
@@ -11,7 +10,7 @@ import type { OfflineRefiner } from './offlineRefiner';
 export function pressPad(
   driver: OnlineSessionDriver,
   refiner: OfflineRefiner,
-  action: DivingActionId,
+  action: string,
   point: PadPoint,
 ): Promise<unknown> {
   const offline = refiner.store.getState();

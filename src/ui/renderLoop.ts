@@ -1,8 +1,9 @@
 /**
  * The 3D view's frame loop: every animation frame it advances the shown simulated time, samples
  * the driver's frame buffer there (interpolating between the worker's 8 ms frames at the
- * display's rate), poses the diver and draws. It reads the store with getState/subscribe, never
- * through React; a splash starts when the shown time reaches the water entry. Offline, the previous
+ * display's rate), poses the athlete and draws. It reads the store with getState/subscribe, never
+ * through React; the venue's impact effect (a splash, a snow spray) starts when the shown time
+ * reaches the impact (src/ui/impactWatch.ts). Offline, the previous
  * take (if kept and wanted) is posed at the same time beside it as a ghost, its last frame held
  * once its recording is over; online, the take last on the timeline races the live dive the same
  * way, so a retake is seen against the one before it as it happens. It draws only when
@@ -14,18 +15,18 @@ import { createSportScene, FrameBuffer, PlaybackClock, type SportScene } from '.
 import type { SessionStore } from '../state/sessionStore';
 import { showsPrevious, type Take } from '../state/previousTake';
 import { FirstFrameGate } from './firstFrameGate';
-import type { WaterEntry } from './entryWatch';
+import type { Impact } from './impactWatch';
 import { FramePacer } from './framePacing';
 import type { OnlineSessionDriver } from './onlineSession';
 import type { OfflineRefiner } from './offlineRefiner';
 
-/** s after the entry during which the splash animates */
+/** s after the impact during which its effect animates */
 const SPLASH_SECONDS = 2.5;
-/** m/s: an entry this fast or faster makes the biggest splash */
+/** m/s: an impact this fast or faster makes the biggest splash or spray */
 const FULL_SPLASH_SPEED = 16;
 
-/** The splash of a water entry: where the pelvis went in, and as big as the entry was fast. */
-export function entrySplash(entry: WaterEntry): { time: number; x: number; z: number; strength: number } {
+/** The effect of an impact: where the pelvis met the surface, and as big as it was fast. */
+export function entrySplash(entry: Impact): { time: number; x: number; z: number; strength: number } {
   const { pelvis } = entry.pose;
   return {
     time: entry.time,
@@ -76,9 +77,9 @@ export class DiveRenderLoop {
       // the diver stands still) and the recording's words do not
       store.subscribe((next, prev) => {
         if (next.camera !== prev.camera) this.scene.setCamera(next.camera);
-        // the venue follows the session's setting (a scene draws one sport's venue)
+        // the venue follows the session's setting (another sport's venue is swapped in)
         const changed = next.setting !== prev.setting;
-        if (changed) this.scene.setEnvironment(next.setting.environment);
+        if (changed) this.scene.setSetting(next.setting);
         if (next.camera !== prev.camera || changed) this.dirty = true;
       }),
       refiner.store.subscribe((next, prev) => {
@@ -151,7 +152,7 @@ export class DiveRenderLoop {
       this.dirty = true;
     }
     this.followGhost(offline);
-    const entry = driver.entryWatch?.entry;
+    const entry = driver.impactWatch?.impact;
     // scrubbed back before the entry (or no entry in a new recording): the water is calm again, and
     // the splash can come again
     if (this.splashedAt !== null && (!entry || t < entry.time)) {

@@ -1,28 +1,11 @@
 /**
- * The outcome of a take in a few words, for setting the previous take beside the current one: the
- * dive number, the entry's two angles to a tenth of a degree (at first contact, through the water)
- * and the entry's verdict, all from the report in the words of src/analysis/entryWords.ts, e.g.
- * "105B, first contact 1.7° over, through the water 19.4° RMS over (acceptable)".
+ * The outcome of a take in a few words, in its sport's words (src/ui/results/: a dive's entry, a
+ * jump's landing), for setting the previous take beside the current one.
  */
-import { contactText, VERDICT_WORDS, waterText } from '../analysis/entryWords';
 import type { Take } from '../state/previousTake';
+import { resultView } from './results';
 
-/** The entry's verdict in a word or two, or why there is none. */
-export function takeVerdict(take: Take): string {
-  const { report } = take;
-  if (report.entryVerdict === null)
-    return report.entryAngle === null ? 'no entry' : (report.problem ?? 'no dive');
-  return VERDICT_WORDS[report.entryVerdict];
-}
-
-export function takeOutcomeText(take: Take): string {
-  const r = take.report;
-  const entry =
-    r.entryAngle === null
-      ? 'no water entry'
-      : `first contact ${contactText(r.entryAngle, r.entryContactSense, 1)}, through the water ${waterText(r.entryRmsAngle, r.entrySense, 1)}`;
-  return `${r.code ?? 'no dive number'}, ${entry} (${takeVerdict(take)})`;
-}
+export const takeOutcomeText = (take: Take): string => resultView(take.report).outcome(take.report);
 
 /** "previous: 105B, first contact 1.7° over, … (acceptable) · now: …" */
 export const comparisonText = (previous: Take, current: Take): string =>

@@ -6,4 +6,6 @@ export { createSportScene, type CameraPreset, type SportScene, type SportSceneOp
 export { FrameBuffer, interpolateFrames, slerpQuaternion } from './interpolate';
 export { PlaybackClock } from './playbackClock';
 export { CAMERA_PRESETS } from './cameraFraming';
+export type { ImpactSurface } from './venues/venue';
+export { venueOf } from './venues';
 export { HIGH_CONTRAST_PALETTE, PALETTE, linkColor, type Palette } from './colors';

@@ -1,12 +1,13 @@
 /**
  * The 3D view of a motion: the venue of its sport (src/view/venues/: diving's tower with the active
- * platform exactly where the physics has it, the pool, and its impact effect, the splash), a sky,
- * a sun with shadows and a sky-lit environment, the athlete drawn from the worker's link geometry
- * and posed from its frames, the previous take's athlete as a translucent ghost beside it
- * (src/view/ghost.ts) and four cameras framed by the venue.
- * Plain three.js, mounted on a canvas by the UI; the render loop calls setPose and render
- * directly (never through React state). Metres and seconds; world frame y up, the water
- * surface y = 0, the platform's front edge at z = 0, the water towards +z, x the diver's left.
+ * platform exactly where the physics has it, the pool and the splash; aerials' snowy site, its
+ * kickers and the snow spray), a sky, a sun with shadows and a sky-lit environment, the athlete
+ * drawn from the worker's link geometry and posed from its frames, the previous take's athlete as
+ * a translucent ghost beside it (src/view/ghost.ts) and the cameras framed by the venue. Another
+ * sport swaps the venue in place. Plain three.js, mounted on a canvas by the UI; the render loop
+ * calls setPose and render directly (never through React state). Metres and seconds; world frame
+ * y up, the venue's own origin (diving: the water surface y = 0 and the platform's front edge at
+ * z = 0; aerials: the knoll at the table's height), the motion towards +z, x the athlete's left.
  */
 import {
   Fog,
@@ -22,7 +23,7 @@ import {
 } from 'three';
 import type { LinkGeometry } from '../sim/character/geometry';
 import { HIGH_CONTRAST_PALETTE, PALETTE, type Palette } from './colors';
-import { CAMERA_FOV, followFraming, type CameraPreset, type Framing } from './cameraFraming';
+import { CAMERA_FOV, type CameraPreset, type Framing } from './cameraFraming';
 import { DiverModel } from './diverModel';
 import { GhostDiver } from './ghost';
 import { createLights } from './lights';
@@ -61,6 +62,8 @@ export interface SportScene {
   setCamera(preset: CameraPreset): void;
   /** Another environment of the same sport (diving: the tower round the other platform). */
   setEnvironment(environment: SportSetting['environment']): void;
+  /** Another sport and environment: its venue in place of the one drawn. */
+  setSetting(setting: SportSetting): void;
   /** The drawn diver's centre of mass (m, world frame), or null before the first pose. */
   diverCentre(): [number, number, number] | null;
   /** CSS pixels; the drawing buffer gets them times the pixel ratio (at most 2). */
@@ -118,14 +121,15 @@ export function createSportScene(canvas: HTMLCanvasElement, options: SportSceneO
   const sky = createSky();
   const lights = createLights();
   let setting: SportSetting = options.setting;
-  const venue = venueOf(setting.sport);
-  const scenery = venue.createScenery(setting.environment, (removed, added) => {
+  let venue = venueOf(setting.sport);
+  const swapped = (removed: readonly Object3D[], added: readonly Object3D[]) => {
     scene.remove(...removed);
     scene.add(...added);
-  });
-  const splash = venue.createImpact();
+  };
+  let scenery = venue.createScenery(setting.environment, swapped);
+  let splash = venue.createImpact();
   scene.add(sky.mesh, lights.object, ...scenery.pieces(), splash.object);
-  const framing = venue.framing;
+  let framing = venue.framing;
   lights.aim(framing.lightHeight(setting.environment));
 
   // the environment map: the sky dome alone, prefiltered; on a software renderer the hemisphere
@@ -165,11 +169,15 @@ export function createSportScene(canvas: HTMLCanvasElement, options: SportSceneO
     camera.position.set(...f.position);
     camera.lookAt(f.target[0], f.target[1], f.target[2]);
   };
+  /** the camera keeps to the athlete: 'follow', and 'side' and 'front' on a tracking venue */
+  const following = (): boolean =>
+    preset === 'follow' || (framing.tracking && (preset === 'side' || preset === 'front'));
   const frame = (): void => {
     const aspect = camera.aspect;
-    if (preset === 'side') place(framing.side(setting.environment, aspect, camera.fov));
-    else if (preset === 'front') place(framing.front(setting.environment, aspect, camera.fov));
-    else if (preset === 'follow') updateFollow(0);
+    const athlete: [number, number, number] = [followTarget.x, followTarget.y, followTarget.z];
+    if (following()) updateFollow(0);
+    else if (preset === 'side') place(framing.side(setting.environment, aspect, camera.fov, athlete));
+    else if (preset === 'front') place(framing.front(setting.environment, aspect, camera.fov, athlete));
   };
   const updateFollow = (dt: number): void => {
     if (diver?.hasPose) diver.centreOfMass(com);
@@ -177,7 +185,11 @@ export function createSportScene(canvas: HTMLCanvasElement, options: SportSceneO
     if (followFresh || dt <= 0 || followTarget.distanceTo(com) > FOLLOW_SNAP) followTarget.copy(com);
     else followTarget.lerp(com, 1 - Math.exp(-dt / FOLLOW_SMOOTHING));
     followFresh = false;
-    place(followFraming([followTarget.x, followTarget.y, followTarget.z]));
+    const athlete: [number, number, number] = [followTarget.x, followTarget.y, followTarget.z];
+    const env = setting.environment;
+    if (preset === 'side') place(framing.side(env, camera.aspect, camera.fov, athlete));
+    else if (preset === 'front') place(framing.front(env, camera.aspect, camera.fov, athlete));
+    else place(framing.follow(env, athlete));
   };
 
   const setCamera = (next: CameraPreset): void => {
@@ -188,7 +200,7 @@ export function createSportScene(canvas: HTMLCanvasElement, options: SportSceneO
       }
       orbit.attach();
     } else orbit.detach();
-    if (next === 'follow' && preset !== 'follow') followFresh = true;
+    if (next !== preset) followFresh = true;
     preset = next;
     frame();
   };
@@ -222,9 +234,7 @@ export function createSportScene(canvas: HTMLCanvasElement, options: SportSceneO
       return splash.active;
     },
     get cameraSettling() {
-      return (
-        preset === 'follow' && !!diver?.hasPose && followTarget.distanceTo(diver.centreOfMass(com)) > 1e-4
-      );
+      return following() && !!diver?.hasPose && followTarget.distanceTo(diver.centreOfMass(com)) > 1e-4;
     },
     setDiver(geometry, masses) {
       diver?.dispose();
@@ -257,6 +267,31 @@ export function createSportScene(canvas: HTMLCanvasElement, options: SportSceneO
       followFresh = true;
       frame();
     },
+    setSetting(next) {
+      if (next.sport === setting.sport) {
+        this.setEnvironment(next.environment);
+        return;
+      }
+      // another sport: its venue, impact effect and framing in place of this one's
+      scene.remove(...scenery.pieces(), splash.object);
+      scenery.dispose();
+      splash.dispose();
+      setting = next;
+      venue = venueOf(next.sport);
+      scenery = venue.createScenery(next.environment, swapped);
+      splash = venue.createImpact();
+      scenery.setPalette(palette);
+      splash.setPalette(palette);
+      scene.add(...scenery.pieces(), splash.object);
+      framing = venue.framing;
+      lights.aim(framing.lightHeight(next.environment));
+      if (preset === 'orbit') {
+        const start = framing.orbitStart(next.environment, camera.aspect, camera.fov);
+        orbit.set(start.position, start.target);
+      }
+      followFresh = true;
+      frame();
+    },
     diverCentre() {
       if (!diver?.hasPose) return null;
       return diver.centreOfMass(com).toArray();
@@ -268,7 +303,7 @@ export function createSportScene(canvas: HTMLCanvasElement, options: SportSceneO
       const dt = step ?? (lastRender > 0 ? Math.min(MAX_DT, (now - lastRender) / 1000) : 0);
       lastRender = now;
       splash.update(dt);
-      if (preset === 'follow') updateFollow(dt);
+      if (following()) updateFollow(dt);
       // the free camera turns round the diver, wherever it is
       if (preset === 'orbit' && diver?.hasPose) orbit.follow(diver.centreOfMass(com));
       renderer.render(scene, camera);

@@ -4,7 +4,6 @@
  * Frames never pass through React state.
  */
 import type { SportSetting } from '../sports';
-import type { DivingActionId } from '../sports/diving/actionIds';
 import type { LinkGeometry } from '../sim/character/geometry';
 import type { FromWorker, MotionEventData, ToWorker } from './protocol';
 import type { ExportRecording } from '../export/recording';
@@ -61,7 +60,7 @@ export class SimulationClient {
 
   /** Applies an action at the current simulated time: the event, or the reason it was refused. */
   apply(
-    action: DivingActionId,
+    action: string,
     x: number,
     y: number,
   ): Promise<{ event: MotionEventData } | { reason: string }> {
@@ -78,7 +77,7 @@ export class SimulationClient {
     });
   }
 
-  preview(action: DivingActionId, x: number, y: number): Promise<Float32Array> {
+  preview(action: string, x: number, y: number): Promise<Float32Array> {
     const requestId = this.nextRequest++;
     return new Promise((resolve) => {
       this.pending.set(requestId, (m) => resolve(m.type === 'preview' ? m.states : new Float32Array()));

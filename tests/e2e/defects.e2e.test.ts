@@ -94,7 +94,7 @@ describe('the defects found on the way', () => {
           let doneAt: number | null = null;
           const tick = (now: number) => {
             const ap = window.__ap!;
-            const entry = ap.driver.entryWatch?.entry?.time ?? null;
+            const entry = ap.driver.impactWatch?.impact?.time ?? null;
             const o = ap.offline();
             if (entry !== null && ap.driver.view!.time >= entry)
               out.push({ t: ap.driver.view!.time, entry, splashing: ap.splashing() });

@@ -15,6 +15,7 @@ describe('the HUD', () => {
       {
         time: 1.234,
         comHeight: 9.87,
+        speed: 12,
         somersaultDegrees: 200,
         twistDegrees: -90,
         action: 'pike',
@@ -36,6 +37,34 @@ describe('the HUD', () => {
       'on the platform',
     );
   });
+
+  it("a skier's speed in km/h and height above the table, in aerials' phases", () => {
+    const lines = hudLines(
+      {
+        time: 4.5,
+        comHeight: 6.42,
+        speed: 12.5,
+        somersaultDegrees: -400,
+        twistDegrees: 0,
+        action: 'layout',
+        phase: 'flight',
+      },
+      false,
+      sportOf('aerials'),
+    );
+    expect(Object.fromEntries(lines.map((l) => [l.label, l.value]))).toEqual({
+      time: '4.50 s',
+      speed: '45.0 km/h',
+      'height above the table': '6.42 m',
+      somersaults: '2.2 half turns (400° back)',
+      twists: '0.0 half turns (0°)',
+      action: 'layout',
+      phase: 'in flight',
+    });
+    expect(hudLines(null, true, sportOf('aerials')).find((l) => l.label === 'phase')?.value).toBe(
+      'on the in-run',
+    );
+  });
 });
 
 describe('the replay HUD', () => {
@@ -44,12 +73,12 @@ describe('the replay HUD', () => {
       { t: 0, action: 'stand-forward' as const },
       { t: 0.5, action: 'tuck' as const },
     ];
-    expect(replayHudLines(0.4, events).map((l) => l.value)).toEqual([
+    expect(replayHudLines(0.4, events, sportOf('diving')).map((l) => l.value)).toEqual([
       '0.40 s',
       'stand forward',
       'replaying the recording',
     ]);
-    expect(replayHudLines(0.5, events)[1].value).toBe('tuck');
+    expect(replayHudLines(0.5, events, sportOf('diving'))[1].value).toBe('tuck');
   });
 });
 

@@ -5,13 +5,17 @@
 import { describe, expect, it } from 'vitest';
 import type { MotionReport } from '../../src/analysis/report';
 import type { Take } from '../../src/state/previousTake';
-import { comparisonText, takeOutcomeText, takeVerdict } from '../../src/ui/takeComparisonText';
+import { comparisonText, takeOutcomeText } from '../../src/ui/takeComparisonText';
+import { diveVerdictWords } from '../../src/ui/results/divingOutcome';
+
+const takeVerdict = (t: Take) => diveVerdictWords(t.report as MotionReport);
 
 const take = (r: Partial<MotionReport>): Take => ({
   setting: { sport: 'diving', environment: { platform: 5 } },
   events: [{ t: 0, action: 'stand-forward', x: 0.5, y: 0 }],
   recording: { states: new Float32Array(0), interval: 0.008, frameCount: 0, bodies: 13 },
   report: {
+    sport: 'diving',
     code: '105B',
     valid: true,
     problem: null,

@@ -5,8 +5,7 @@
  * the cursor), the speed and play/pause where the time controls' buttons go. The first connected
  * gamepad is used; the gamepad store says which, and what each face button presses.
  */
-import { DIVING_ACTIONS } from '../../sports/diving/actions';
-import type { DivingActionId } from '../../sports/diving/actionIds';
+import { sportOf } from '../../sports';
 import { SPEEDS, type PadPoint } from '../../state/sessionStore';
 import { gamepadStore, type GamepadStore } from '../../state/gamepadStore';
 import { padPreviewed } from '../../state/sessionUpdates';
@@ -32,8 +31,11 @@ const sameGlyphs = (a: Readonly<Record<string, string>>, b: Readonly<Record<stri
 };
 
 export class GamepadDriver {
-  private readonly mapping = new GamepadMapping<DivingActionId>();
-  private readonly order: readonly DivingActionId[] = DIVING_ACTIONS.map((a) => a.id);
+  private readonly mapping = new GamepadMapping<string>();
+  /** the pads in palette order: the sport's actions on screen */
+  private get order(): readonly string[] {
+    return sportOf(this.driver.store.getState().setting.sport).actions.map((a) => a.id);
+  }
   private frame = 0;
   private last = 0;
 
@@ -71,26 +73,27 @@ export class GamepadDriver {
     }
     if (state.connected !== pad.id) this.store.setState({ connected: pad.id, hintDismissed: false });
     const session = this.driver.store.getState();
-    const available = paletteAvailability(session, this.refiner.store.getState().active);
+    const sport = sportOf(session.setting.sport);
+    const available = paletteAvailability(sport, session, this.refiner.store.getState().active);
     const pressable = this.order.filter((a) => available[a] === null);
-    const pointOf = (a: DivingActionId): PadPoint =>
+    const pointOf = (a: string): PadPoint =>
       this.store.getState().points[a] ?? session.lastPressed[a] ?? PAD_CENTRE;
     for (const c of this.mapping.poll(
       pad,
       this.order,
       pressable,
-      state.focus as DivingActionId | null,
+      state.focus as string | null,
       pointOf,
       dt,
     ))
       this.apply(c);
-    const focus = keptFocus(this.order, pressable, this.store.getState().focus as DivingActionId | null);
+    const focus = keptFocus(this.order, pressable, this.store.getState().focus as string | null);
     const glyph = faceGlyphs(pad.id);
     const glyphs = Object.fromEntries([...faceAssignments(pressable, focus)].map(([a, b]) => [a, glyph[b]]));
     if (!sameGlyphs(glyphs, this.store.getState().glyphs)) this.store.setState({ glyphs });
   }
 
-  private apply(c: ReturnType<GamepadMapping<DivingActionId>['poll']>[number]): void {
+  private apply(c: ReturnType<GamepadMapping<string>['poll']>[number]): void {
     const { driver, refiner } = this;
     switch (c.type) {
       case 'focus': {

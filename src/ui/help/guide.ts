@@ -13,7 +13,6 @@
 import { settingOf } from '../../sports';
 import { createStore } from 'zustand/vanilla';
 import { DIVING_ACTION_BY_ID } from '../../sports/diving/actions';
-import type { DivingActionId } from '../../sports/diving/actionIds';
 import type { MotionReport } from '../../analysis/report';
 import type { MotionPreset } from '../../motion/preset';
 import type { LiveStats } from '../../worker/protocol';
@@ -39,7 +38,7 @@ export type GuideStep =
       readonly kind: 'press';
       readonly index: number;
       readonly of: number;
-      readonly action: DivingActionId;
+      readonly action: string;
       readonly point: PadPoint;
       readonly at: number;
       readonly say: string;
@@ -173,7 +172,7 @@ export class FirstDiveGuide {
    * the guide's point so the first dive is the preset's; another pad is not pressed, and the guide
    * says which one it waits for).
    */
-  press(action: DivingActionId): boolean {
+  press(action: string): boolean {
     const step = this.step;
     if (!step || step.kind === 'offer' || step.kind === 'result' || step.kind === 'problem') return false;
     if (step.kind === 'watch') return true;
@@ -272,7 +271,8 @@ export class FirstDiveGuide {
         if (!report) return;
         offO();
         offS();
-        resolve(report);
+        // the guided first dive is a dive (its preset is diving's): its report is diving's
+        resolve(report as MotionReport);
       };
       const offO = o.subscribe(check);
       const offS = this.driver.store.subscribe(check);

@@ -4,7 +4,7 @@
  * dive (src/view/cameraFraming.ts).
  */
 import type { DivingEnvironment } from '../../sports/diving';
-import { frontFraming, orbitStart, sideFraming, standingCentre } from '../cameraFraming';
+import { followFraming, frontFraming, orbitStart, sideFraming, standingCentre } from '../cameraFraming';
 import type { Palette } from '../colors';
 import { createPool } from '../pool';
 import { Splash } from '../splash';
@@ -42,9 +42,14 @@ export const DIVING_VENUE: SportVenue<DivingEnvironment> = {
     };
   },
   createImpact: () => new Splash(),
+  // the water's surface, y = 0, as the pool decides a contact: the diver is clear of it on the platform
+  impactSurface: () => ({ level: true, heightAt: () => 0, clearance: 0 }),
   framing: {
+    // a dive fits one frame: the side and front cameras stand still
+    tracking: false,
     side: ({ platform }, aspect, fov) => sideFraming(platform, aspect, fov),
     front: ({ platform }, aspect, fov) => frontFraming(platform, aspect, fov),
+    follow: (_environment, athlete) => followFraming(athlete),
     orbitStart: ({ platform }, aspect, fov) => orbitStart(platform, aspect, fov),
     standingCentre: ({ platform }) => standingCentre(platform),
     lightHeight: ({ platform }) => platform,

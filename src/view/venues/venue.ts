@@ -6,7 +6,7 @@
  */
 import type { Object3D } from 'three';
 import type { Palette } from '../colors';
-import type { Framing } from '../cameraFraming';
+import type { Framing, Vec3 } from '../cameraFraming';
 
 /** The scenery of one environment, changed in place to another of the same sport. */
 export interface VenueScenery<Env> {
@@ -30,15 +30,34 @@ export interface ImpactEffect {
   dispose(): void;
 }
 
-/** Where the fixed cameras stand for an environment (pure functions, metres). */
+/**
+ * Where the cameras stand for an environment (pure functions, metres). `athlete` is the athlete's
+ * centre of mass as the camera follows it (smoothed): 'follow' always keeps to it; 'side' and
+ * 'front' do too when the venue is `tracking` (a skier crosses a site too long to frame at once),
+ * else they are fixed and ignore it (a dive fits one frame).
+ */
 export interface VenueFraming<Env> {
-  readonly side: (environment: Env, aspect: number, fovDeg: number) => Framing;
-  readonly front: (environment: Env, aspect: number, fovDeg: number) => Framing;
+  readonly tracking: boolean;
+  readonly side: (environment: Env, aspect: number, fovDeg: number, athlete: Vec3) => Framing;
+  readonly front: (environment: Env, aspect: number, fovDeg: number, athlete: Vec3) => Framing;
+  readonly follow: (environment: Env, athlete: Vec3) => Framing;
   readonly orbitStart: (environment: Env, aspect: number, fovDeg: number) => Framing;
   /** the standing athlete's centre of mass, about: where 'follow' looks before the first pose */
   readonly standingCentre: (environment: Env) => [number, number, number];
   /** m: the height the key light aims at */
   readonly lightHeight: (environment: Env) => number;
+}
+
+/**
+ * The surface the athlete meets, as the impact watch (src/ui/impactWatch.ts) reads it: its height
+ * under any world z (the same at every x), whether it is level (the water), and how far clear of it
+ * the athlete must have been before a touch counts (a skier rides the snow before it flies).
+ */
+export interface ImpactSurface {
+  readonly level: boolean;
+  readonly heightAt: (z: number) => number;
+  /** m */
+  readonly clearance: number;
 }
 
 export interface SportVenue<Env> {
@@ -52,5 +71,6 @@ export interface SportVenue<Env> {
     swapped: (removed: readonly Object3D[], added: readonly Object3D[]) => void,
   ) => VenueScenery<Env>;
   readonly createImpact: () => ImpactEffect;
+  readonly impactSurface: (environment: Env) => ImpactSurface;
   readonly framing: VenueFraming<Env>;
 }

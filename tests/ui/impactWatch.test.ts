@@ -1,17 +1,22 @@
-/** The water-entry watch on streamed frames, and the inset's side-view figure, on the real diver. */
+/** The impact watch on streamed frames (a dive's water entry), and the inset's side-view figure, on the real diver. */
 import { engineOf } from '../../src/sports/engines';
 import { describe, expect, it } from 'vitest';
 import { OnlineSession, PosePreview } from '../../src/worker/session';
-import { EntryWatch } from '../../src/ui/entryWatch';
+import { ImpactWatch } from '../../src/ui/impactWatch';
+import { DIVING_VENUE } from '../../src/view/venues/diving';
 import { convexHull, sideFigure } from '../../src/ui/insetFigure';
 
-describe('EntryWatch', () => {
+describe('ImpactWatch', () => {
   it('finds the first water contact of a dive in its frames, as the pool does, with the pose there', () => {
     const session = new OnlineSession(
       { sport: 'diving', environment: { platform: 5 } },
       { t: 0, action: 'stand-forward', x: 0.9, y: 0 },
     );
-    const watch = new EntryWatch(session.geometry, engineOf('diving').landmarks);
+    const watch = new ImpactWatch(
+      session.geometry,
+      engineOf('diving').landmarks,
+      DIVING_VENUE.impactSurface({ platform: 5 }),
+    );
     const events = [
       { t: 0.4, action: 'crouch-arms-up', x: 1, y: 0.2 },
       { t: 0.9, action: 'takeoff-forward', x: 0.4, y: 1 },
@@ -32,12 +37,12 @@ describe('EntryWatch', () => {
     }
     feed();
     const contact = session.simulation.recording.moments.touchdown!;
-    expect(watch.entry).not.toBeNull();
-    expect(watch.entry!.time).toBeGreaterThanOrEqual(contact - 1e-9);
-    expect(watch.entry!.time).toBeLessThan(contact + 0.008 + 1e-9);
+    expect(watch.impact).not.toBeNull();
+    expect(watch.impact!.time).toBeGreaterThanOrEqual(contact - 1e-9);
+    expect(watch.impact!.time).toBeLessThan(contact + 0.008 + 1e-9);
     // head first, coming down fast
-    expect(watch.entry!.pose.head[1]).toBeLessThan(watch.entry!.pose.feet[1]);
-    expect(watch.entry!.speed).toBeGreaterThan(5);
+    expect(watch.impact!.pose.head[1]).toBeLessThan(watch.impact!.pose.feet[1]);
+    expect(watch.impact!.speed).toBeGreaterThan(5);
     expect(session.report().code).toBe('101A');
   });
 });

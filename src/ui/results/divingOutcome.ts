@@ -1,0 +1,23 @@
+/**
+ * A dive's outcome in a few words, for setting the previous take beside the current one: the dive
+ * number, the entry's two angles to a tenth of a degree (at first contact, through the water) and
+ * the entry's verdict, all from the report in the words of src/analysis/entryWords.ts, e.g.
+ * "105B, first contact 1.7° over, through the water 19.4° RMS over (acceptable)".
+ */
+import type { MotionReport } from '../../analysis/report';
+import { contactText, VERDICT_WORDS, waterText } from '../../analysis/entryWords';
+
+/** The entry's verdict in a word or two, or why there is none. */
+export function diveVerdictWords(report: MotionReport): string {
+  if (report.entryVerdict === null)
+    return report.entryAngle === null ? 'no entry' : (report.problem ?? 'no dive');
+  return VERDICT_WORDS[report.entryVerdict];
+}
+
+export function diveOutcomeText(r: MotionReport): string {
+  const entry =
+    r.entryAngle === null
+      ? 'no water entry'
+      : `first contact ${contactText(r.entryAngle, r.entryContactSense, 1)}, through the water ${waterText(r.entryRmsAngle, r.entrySense, 1)}`;
+  return `${r.code ?? 'no dive number'}, ${entry} (${diveVerdictWords(r)})`;
+}
