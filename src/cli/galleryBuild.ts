@@ -207,7 +207,10 @@ export interface BuiltGallery {
 export function buildGallery(dir = GALLERY_DIR): BuiltGallery {
   const present = GALLERY_SLOTS.filter((slot) => existsSync(join(dir, slot.file)));
   const dives = present.map((slot) =>
-    galleryEntry(slot, motionOfSport(parseMotionFileText(readFileSync(join(dir, slot.file), 'utf8')), 'diving')),
+    galleryEntry(
+      slot,
+      motionOfSport(parseMotionFileText(readFileSync(join(dir, slot.file), 'utf8')), 'diving'),
+    ),
   );
   // the diver is the same in every dive: the figure is read off a freshly built one
   const figure = figureOf(buildCharacter(DIVER, STEP));

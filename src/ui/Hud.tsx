@@ -18,7 +18,9 @@ export function Hud() {
     cursor: s.cursor,
     events: s.history.present,
   }));
-  const lines = offline ? replayHudLines(cursor, events, sportOf(sport)) : hudLines(stats, standing, sportOf(sport));
+  const lines = offline
+    ? replayHudLines(cursor, events, sportOf(sport))
+    : hudLines(stats, standing, sportOf(sport));
   return (
     <dl className="hud" aria-label="live numbers">
       {lines.map((l) => (

@@ -102,7 +102,10 @@ export class ImpactWatch {
       };
       let lowest = Infinity;
       for (let b = 0; b < this.halfExtents.length && lowest >= 0; b++)
-        lowest = Math.min(lowest, clearanceOf(this.halfExtents[b], states, o + b * FRAME_BODY_STRIDE, this.surface));
+        lowest = Math.min(
+          lowest,
+          clearanceOf(this.halfExtents[b], states, o + b * FRAME_BODY_STRIDE, this.surface),
+        );
       const pelvis = at(this.pelvis);
       if (this.clear && lowest < 0) {
         // the middle of the supports (two feet, two skis, or one board)

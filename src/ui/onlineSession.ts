@@ -100,7 +100,8 @@ export class OnlineSessionDriver {
     const now = this.state.events[0];
     // the motion's own start again, if the new setting allows it (another kicker has another start)
     const again = now && sportOf(setting.sport).sequenceProblem([now.action], setting.environment) === null;
-    const stand = first ?? (setting.sport === this.state.setting.sport && again ? now : this.firstStand(setting));
+    const stand =
+      first ?? (setting.sport === this.state.setting.sport && again ? now : this.firstStand(setting));
     this.store.setState(restarting(setting));
     this.starting = this.client.start(setting, { ...stand, t: 0 }).then(() => {
       this.client.setSpeed(this.state.speed);

@@ -1,6 +1,7 @@
 /**
  * The colours of the 3D view: the diver's links (left side warm, right side cool, each segment its
- * own shade, so limbs and sides read at a glance) and the venue (sky, water, tower, pool), in a
+ * own shade, so limbs and sides read at a glance) and the venues (sky; water, tower, pool; snow,
+ * kicker, landing hill markings), in a
  * normal and a high-contrast variant. Colours are sRGB hex numbers; light intensities are three's
  * physical units (a directional light's intensity in lux-like units, environment a factor).
  */
@@ -35,6 +36,17 @@ export interface Palette {
   readonly platformEdge: number;
   readonly railing: number;
   readonly splash: number;
+  /** the aerial site: groomed snow (in-run, table, knoll), chopped snow (landing hill, out-run), the hillside round it */
+  readonly snow: number;
+  readonly snowChopped: number;
+  readonly snowHill: number;
+  /** the kicker's ridden face and its sides */
+  readonly kicker: number;
+  /** the landing hill's distance lines, and the landing area's two ends */
+  readonly landingMarking: number;
+  readonly areaMarking: number;
+  /** the snow thrown up at a touchdown */
+  readonly snowSpray: number;
   readonly hemisphereSky: number;
   readonly hemisphereGround: number;
   readonly hemisphereIntensity: number;
@@ -81,6 +93,13 @@ export const PALETTE: Palette = {
   platformEdge: 0xf2f2ee,
   railing: 0xdfe3e6,
   splash: 0xffffff,
+  snow: 0xf4f7fa,
+  snowChopped: 0xe6ecf2,
+  snowHill: 0xdfe6ec,
+  kicker: 0xf9fbfd,
+  landingMarking: 0x2b5fd9,
+  areaMarking: 0xd8342c,
+  snowSpray: 0xffffff,
   hemisphereSky: 0xcfe3f2,
   hemisphereGround: 0x9c9688,
   hemisphereIntensity: 1.3,
@@ -131,6 +150,13 @@ export const HIGH_CONTRAST_PALETTE: Palette = {
   platformEdge: 0xffffff,
   railing: 0x9a9a9a,
   splash: 0xffffff,
+  snow: 0x9a9a9a,
+  snowChopped: 0x7a7a7a,
+  snowHill: 0x3a3a3a,
+  kicker: 0xd0d0d0,
+  landingMarking: 0x00c8ff,
+  areaMarking: 0xffc400,
+  snowSpray: 0xffffff,
   hemisphereSky: 0xffffff,
   hemisphereGround: 0x808080,
   hemisphereIntensity: 1.6,

@@ -59,11 +59,7 @@ export class SimulationClient {
   }
 
   /** Applies an action at the current simulated time: the event, or the reason it was refused. */
-  apply(
-    action: string,
-    x: number,
-    y: number,
-  ): Promise<{ event: MotionEventData } | { reason: string }> {
+  apply(action: string, x: number, y: number): Promise<{ event: MotionEventData } | { reason: string }> {
     const requestId = this.nextRequest++;
     return new Promise((resolve) => {
       this.pending.set(requestId, (m) =>

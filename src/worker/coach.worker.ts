@@ -13,6 +13,10 @@ const scope = self as unknown as {
 };
 scope.onmessage = ({ data: { requestId, setting, events, report } }) => {
   // the coaching is diving's (its candidates are dive edits): only a diving motion is sent here
-  const advice = adviseOn(events, report, (edited) => new OfflineMotion(setting, edited).report() as typeof report);
+  const advice = adviseOn(
+    events,
+    report,
+    (edited) => new OfflineMotion(setting, edited).report() as typeof report,
+  );
   scope.postMessage({ requestId, advice });
 };

@@ -17,9 +17,9 @@ import {
   versionOneText,
   withEvents,
 } from '../../src/analysis/authoring';
-import { parseMotionJson } from '../../src/motion/document';
+import { motionOfSport, parseMotionJson } from '../../src/motion/document';
 
-const doc = parseMotionJson(readFileSync('public/motions/diving/405b.json', 'utf8'));
+const doc = motionOfSport(parseMotionJson(readFileSync('public/motions/diving/405b.json', 'utf8')), 'diving');
 
 describe('authoring variables', () => {
   it('are the gaps and the x and y each action reads', () => {
@@ -64,7 +64,7 @@ describe('authoring variables', () => {
     expect(text.endsWith('}\n')).toBe(true);
     const back = parseMotionJson(text);
     expect(back.events).toEqual(doc.events);
-    expect(back.environment.platform).toBe(5);
+    expect(motionOfSport(back, 'diving').environment.platform).toBe(5);
   });
 
   it('reads the dive number from a gallery file name or the title', () => {

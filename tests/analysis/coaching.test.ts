@@ -15,7 +15,10 @@ import {
 } from '../../src/analysis/coaching';
 import type { MotionReport } from '../../src/analysis/report';
 import type { MotionEventData } from '../../src/worker/protocol';
-import { parseMotionJson } from '../../src/motion/document';
+import { motionOfSport, parseMotionJson } from '../../src/motion/document';
+/** The report of a dive on 5 m (diving's coaching reads diving's report) */
+const divingReport = (events: MotionEventData[]) =>
+  new OfflineMotion({ sport: 'diving', environment: { platform: 5 } }, events).report() as MotionReport;
 import { OfflineMotion } from '../../src/worker/offline';
 
 const EVENTS: MotionEventData[] = [
@@ -110,27 +113,22 @@ describe('coaching', () => {
   });
 
   it('for the shipped bad entry, what it advises is what the simulation gives that change', () => {
-    const doc = parseMotionJson(readFileSync('public/motions/diving/403b-bad-entry.json', 'utf8'));
-    const events = doc.events.map((e) => ({ ...e }));
-    const before = new OfflineMotion({ sport: 'diving', environment: { platform: 5 } }, events).report();
-    const advice = adviseOn(events, before, (edited) =>
-      new OfflineMotion({ sport: 'diving', environment: { platform: 5 } }, edited).report(),
+    const doc = motionOfSport(
+      parseMotionJson(readFileSync('public/motions/diving/403b-bad-entry.json', 'utf8')),
+      'diving',
     );
+    const events = doc.events.map((e) => ({ ...e }));
+    const before = divingReport(events);
+    const advice = adviseOn(events, before, (edited) => divingReport(edited));
     if (advice === null) {
       // every candidate was tried and none beat it
       for (const c of candidates(events, before))
-        expect(
-          outcomeScore(
-            new OfflineMotion({ sport: 'diving', environment: { platform: 5 } }, c.events).report(),
-            before.code,
-          ),
-        ).toBeGreaterThanOrEqual(outcomeScore(before, before.code) - 1e-6);
+        expect(outcomeScore(divingReport(c.events), before.code)).toBeGreaterThanOrEqual(
+          outcomeScore(before, before.code) - 1e-6,
+        );
       return;
     }
-    const again = new OfflineMotion(
-      { sport: 'diving', environment: { platform: 5 } },
-      advice.events,
-    ).report();
+    const again = divingReport(advice.events);
     expect(advice.after.entryCost).toBe(again.entryCost);
     expect(advice.after.code).toBe(again.code);
     expect(outcomeScore(again, before.code)).toBeLessThan(outcomeScore(before, before.code));

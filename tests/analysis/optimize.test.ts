@@ -1,7 +1,7 @@
 /** The timing optimizer: golden section, the timing window, and a late extension brought back. */
 import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
-import { parseMotionJson } from '../../src/motion/document';
+import { motionOfSport, parseMotionJson } from '../../src/motion/document';
 import {
   bracket,
   goldenSection,
@@ -86,7 +86,10 @@ describe('the optimizer', () => {
   });
 
   it('brings a dive whose extension came 0.15 s late back within 10 degrees of vertical', () => {
-    const doc = parseMotionJson(readFileSync('public/motions/diving/201c.json', 'utf8'));
+    const doc = motionOfSport(
+      parseMotionJson(readFileSync('public/motions/diving/201c.json', 'utf8')),
+      'diving',
+    );
     const last = doc.events.length - 1;
     const late = doc.events.map((e, i) => (i === last ? { ...e, t: e.t + 0.15 } : e));
     const lateReport = simulateMotion({ ...doc, events: late }).report;
@@ -99,7 +102,7 @@ describe('the optimizer', () => {
     // times stay on the 1 ms grid and between the neighbouring events
     expect(Math.abs(r.after.value * 1000 - Math.round(r.after.value * 1000))).toBeLessThan(1e-6);
     expect(r.after.value).toBeGreaterThanOrEqual(late[last - 1].t);
-    const fixed = simulateMotion({ ...doc, events: r.events }).report;
+    const fixed = simulateMotion({ ...doc, events: r.events as typeof doc.events }).report;
     expect(fixed.code).toBe('201C');
     expect(fixed.entryAngle!).toBeLessThan(10);
     // the cost the optimizer saw is the cost of the full simulation
@@ -107,7 +110,10 @@ describe('the optimizer', () => {
   });
 
   it('optimizes an x or y too (which the thesis did not)', () => {
-    const doc = parseMotionJson(readFileSync('public/motions/diving/101a.json', 'utf8'));
+    const doc = motionOfSport(
+      parseMotionJson(readFileSync('public/motions/diving/101a.json', 'utf8')),
+      'diving',
+    );
     const last = doc.events.length - 1;
     const r = optimizeEvent(doc, doc.events, last, 'x', { samples: 5, refine: false });
     const x = doc.events[last].x;

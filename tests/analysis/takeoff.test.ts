@@ -8,7 +8,9 @@ import { CONTACT_FRAME_HEADER, CONTACT_SLOT, type ContactFrames } from '../../sr
 import type { Recording } from '../../src/sim/recording';
 import { analyzeTakeoff, FROM_FEET_SHARE, MAX_FORCE_BW } from '../../src/analysis/takeoff';
 import { simulateMotion } from '../../src/analysis/motionRun';
-import { parseMotion } from '../../src/motion/document';
+import { motionOfSport, parseMotion } from '../../src/motion/document';
+
+const parseDivingMotion = (input: unknown) => motionOfSport(parseMotion(input), 'diving');
 import { runEvents, simulateDive } from '../../src/sports/diving/simulateDive';
 import { stepOf } from '../../src/sports/runEvents';
 import { syntheticDive, steadyRotation } from './syntheticDive';
@@ -117,7 +119,7 @@ describe('the takeoff analysis on constructed cases', () => {
 });
 
 /** the back dive a new user made (issue 9): a "takeoff" that pivots off the platform */
-const NEW_USER_BACK_DIVE = parseMotion({
+const NEW_USER_BACK_DIVE = parseDivingMotion({
   version: 3,
   sport: 'diving',
   environment: { platform: 5 },
@@ -141,7 +143,7 @@ describe('the takeoff analysis on simulated dives', () => {
 
   it.each([5, 10] as const)('a lone stand that topples in from %i m is a fall, not a dive', (platform) => {
     // issue 9: a topple from 10 m was named 102A; issue 16: a lone stand at (0, 1) a valid 5421D
-    const lone = parseMotion({
+    const lone = parseDivingMotion({
       version: 3,
       sport: 'diving',
       environment: { platform },

@@ -8,6 +8,7 @@
 import { expect } from 'vitest';
 import type { BrowserContext, Page } from 'playwright-core';
 import type { SessionState, SessionStatus } from '../../src/state/sessionStore';
+import type { MotionReport } from '../../src/analysis/report';
 import { collectProblems } from './browser';
 import { PAD_INSET_PX } from '../../src/ui/padMath';
 import { GUIDE_SEEN_KEY } from '../../src/ui/help/guide';
@@ -113,6 +114,9 @@ export async function waitForAutosave(page: Page, timeout = 30_000): Promise<voi
 }
 
 export const sessionState = (page: Page): Promise<SessionState> => page.evaluate(() => window.__ap!.state());
+
+/** A session's state read as a dive's (the tests of diving read its report's own fields). */
+export const divingState = (s: SessionState) => ({ ...s, report: s.report as MotionReport | null });
 
 export async function waitForStatus(page: Page, status: SessionStatus, timeout = 30_000): Promise<void> {
   await page.waitForFunction((s) => window.__ap?.state().status === s, status, { timeout, polling: 20 });

@@ -6,6 +6,7 @@
  * whole; close events' timeline labels do not overlap; the result card's fold does not carry over;
  * the coach's change, applied, is the edit it names and gives the outcome it said.
  */
+import type { MotionReport } from '../../src/analysis/report';
 import { describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { browserForFile } from './browser';
@@ -218,7 +219,7 @@ describe('the defects found on the way', () => {
       const after = await page.evaluate(() => ({
         events: window.__ap!.offline().history.present,
         past: window.__ap!.offline().history.past.length,
-        report: window.__ap!.state().report!,
+        report: window.__ap!.state().report as MotionReport,
       }));
       // one undoable edit, of the event and by the amount the words name
       expect(after.past).toBe(before.past + 1);

@@ -59,7 +59,7 @@ async function openBackDiveNow(): Promise<{ page: Page; problems: string[]; repo
     800,
   );
   await waitForRecording(page);
-  const report = await page.evaluate(() => window.__ap!.state().report!);
+  const report = await page.evaluate(() => window.__ap!.state().report as MotionReport);
   await page.getByRole('region', { name: 'result' }).waitFor();
   return { page, problems, report };
 }

@@ -6,6 +6,7 @@
  * message and no unrelated stored motion; `?` opens the keyboard help and every page-wide shortcut
  * does what it says; idle, the 3D view draws next to nothing.
  */
+import type { MotionReport } from '../../src/analysis/report';
 import { afterAll, describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { browserForFile } from './browser';
@@ -72,7 +73,7 @@ async function samplePlayback(page: Page): Promise<void> {
           !o.playing &&
           t === o.cursor;
         if (ended) after++;
-        if (after >= 3) resolve({ samples, entryTime: ap.state().report!.entryTime });
+        if (after >= 3) resolve({ samples, entryTime: (ap.state().report as MotionReport).entryTime });
         else requestAnimationFrame(tick);
       };
       requestAnimationFrame(tick);

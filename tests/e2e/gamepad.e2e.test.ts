@@ -7,6 +7,7 @@
  * stick set. Offline, Start plays the recording and a face button inserts its pad's action at the
  * cursor, as a click would.
  */
+import type { MotionReport } from '../../src/analysis/report';
 import { describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { browserForFile } from './browser';
@@ -252,7 +253,8 @@ describe('a gamepad in a browser', () => {
     expect(await page.evaluate(() => window.__ap!.state().speed)).toBe(1);
     await waitForStatus(page, 'finished', 120_000);
 
-    const { events, report } = await page.evaluate(() => window.__ap!.state());
+    const { events, report: sportReport } = await page.evaluate(() => window.__ap!.state());
+    const report = sportReport as MotionReport | null;
     expect(events.map((e) => e.action)).toEqual([
       'stand-forward',
       'crouch-arms-up',

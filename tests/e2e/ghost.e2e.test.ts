@@ -8,6 +8,7 @@
  * same platform: the first races the second live as its ghost, and the second is compared with the
  * first. No console errors.
  */
+import type { MotionReport } from '../../src/analysis/report';
 import { contactText } from '../../src/analysis/entryWords';
 import { describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
@@ -23,7 +24,7 @@ const browser = browserForFile();
 const ghost = (page: Page) => page.evaluate(() => window.__ap!.ghost());
 const report = (page: Page) =>
   page.evaluate(() => {
-    const r = window.__ap!.state().report!;
+    const r = window.__ap!.state().report as MotionReport;
     return {
       code: r.code,
       entryAngle: r.entryAngle,
@@ -203,7 +204,7 @@ describe('the previous take as a ghost', () => {
       }, pikeAt);
       await waitForStatus(page, 'finished');
       await waitForRecording(page);
-      return page.evaluate(() => window.__ap!.state().report!.trajectoryHash);
+      return page.evaluate(() => (window.__ap!.state().report as MotionReport).trajectoryHash);
     };
     await page.evaluate(() => window.__ap!.driver.setEnvironment({ platform: 5 }));
     await waitForStatus(page, 'ready');

@@ -9,7 +9,7 @@ import { readFileSync } from 'node:fs';
 import { afterAll, describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { browserForFile } from './browser';
-import { openApp, sessionState, waitForStatus, type AppPage } from './appPage';
+import { openApp, divingState, sessionState, waitForStatus, type AppPage } from './appPage';
 import { recordMeasurement, RESULTS_DIR } from './measurements';
 import { parsePresetJson } from '../../src/motion/preset';
 import { GUIDE_SEEN_KEY } from '../../src/ui/help/guide';
@@ -77,7 +77,7 @@ describe('the guided first dive', () => {
     expect(ask.kind).toBe('result');
     expect(presses).toBe(FIRST_DIVE.motion.events.length);
 
-    const s = await sessionState(page);
+    const s = divingState(await sessionState(page));
     const offline = await page.evaluate(() => window.__ap!.offline());
     // the dive made is the preset's, event for event (times to the millisecond the guide stopped at)
     expect(offline.history.present).toEqual(FIRST_DIVE.motion.events);
@@ -132,7 +132,7 @@ describe('the guided first dive', () => {
     await page.getByRole('button', { name: '201A back dive straight' }).click();
     await expect.poll(() => page.locator('.pad-mark').count()).toBe(BACK_DIVE.motion.events.length);
     await waitForStatus(page, 'ready');
-    const s = await sessionState(page);
+    const s = divingState(await sessionState(page));
     expect(s.events[0]).toEqual(BACK_DIVE.motion.events[0]);
     expect(s.speed).toBe(BACK_DIVE.speed);
     for (const [i, e] of BACK_DIVE.motion.events.entries()) {

@@ -6,6 +6,7 @@
  * marker dragged with the mouse retimes its event, the motion downloads as a .json file, and a
  * pad press inserts its action at the cursor.
  */
+import type { MotionReport } from '../../src/analysis/report';
 import { readFileSync } from 'node:fs';
 import { describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
@@ -27,7 +28,7 @@ const browser = browserForFile();
 
 const outcome = (page: Page) =>
   page.evaluate(() => {
-    const r = window.__ap!.state().report!;
+    const r = window.__ap!.state().report as MotionReport;
     return { entryAngle: r.entryAngle, code: r.code, duration: window.__ap!.offline().duration };
   });
 

@@ -12,6 +12,7 @@ import {
   openApp,
   pad,
   pressPad,
+  divingState,
   sessionState,
   waitForRecording,
   waitForStatus,
@@ -136,7 +137,7 @@ describe('the online mode in a browser', () => {
     await waitForStatus(page, 'running');
     const card = page.getByRole('region', { name: 'result' });
     await card.waitFor({ timeout: 60_000 });
-    const s = await sessionState(page);
+    const s = divingState(await sessionState(page));
     expect(s.status).toBe('finished');
     expect(s.events.map((e) => e.action)).toEqual([
       'stand-forward',
@@ -203,9 +204,8 @@ describe('the online mode in a browser', () => {
     await page.keyboard.press('Shift+ArrowUp');
     await page.keyboard.press('Enter');
     await waitForStatus(page, 'running');
-    const s = await sessionState(page);
+    const s = divingState(await sessionState(page));
     expect(s.events[0]).toEqual({ t: 0, action: 'stand-backward', x: 0.4, y: 0.75 });
-    expect(s.facing).toBe('backward');
     // the crosshair marks the point pressed; the pad now can follow itself, "stand forward" cannot
     await expect.poll(() => pad(page, 'stand backward').getByTestId('crosshair').count()).toBe(1);
     await expect.poll(() => pad(page, 'stand forward').getAttribute('aria-disabled')).toBe('true');

@@ -13,6 +13,7 @@ import {
   type MotionDocumentV1,
   type MotionEvent,
   type MotionMeta,
+  type SportMotionDocument,
 } from '../../src/motion/document';
 
 const EVENTS: MotionEvent[] = [
@@ -23,7 +24,7 @@ const EVENTS: MotionEvent[] = [
 ];
 
 /** A small valid latest-version document; tests copy it with copyOfValid before changing it. */
-export const VALID: MotionDocument = {
+export const VALID: SportMotionDocument<'diving'> = {
   version: 3,
   sport: 'diving',
   environment: { platform: 10 },
@@ -357,17 +358,20 @@ export const arbSportMotion = (sport: SportId, maxLength = 12): fc.Arbitrary<Mot
   return fc
     .record({
       env: fc.constantFrom(...def.environment.choices.map((c) => c.environment)),
-      start: fc.constantFrom(...def.startActions),
+      pick0: fc.nat(),
       rest: fc.array(fc.record({ t: time, pick: fc.nat(), x: unit, y: unit }), { maxLength: maxLength - 1 }),
       x: unit,
       y: unit,
       meta: arbMeta,
     })
-    .map(({ env, start, rest, x, y, meta }) => {
+    .map(({ env, pick0, rest, x, y, meta }) => {
+      // a start the environment allows (an aerials start names its kicker)
+      const starts = def.startActions.filter((id) => def.sequenceProblem([id], env) === null);
+      const start = starts[pick0 % starts.length];
       const ids: string[] = [start];
       const events = [{ t: 0, action: start, x, y }];
       for (const { t, pick, x: px, y: py } of rest.sort((a, b) => a.t - b.t)) {
-        const allowed = def.actions.filter((a) => def.sequenceProblem([...ids, a.id]) === null);
+        const allowed = def.actions.filter((a) => def.sequenceProblem([...ids, a.id], env) === null);
         if (allowed.length === 0) break;
         const action = allowed[pick % allowed.length].id;
         ids.push(action);

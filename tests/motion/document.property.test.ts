@@ -16,6 +16,7 @@ import {
   parseMotion,
   parseMotionJson,
   serializeMotion,
+  motionOfSport,
 } from '../../src/motion/document';
 import { VALID, arbMotion, arbMotionV1, arbMutated, arbNearCreated, arbValue } from './arbitraries';
 
@@ -154,7 +155,7 @@ describe('motion validator properties', () => {
         expect(latest).toEqual(migrateV2ToV3(migrateV1ToV2(doc)));
         expect(isValidV2(latest as never)).toBe(true);
         expect(parseMotion(latest)).toEqual(latest);
-        expect(latest.environment.platform).toBe(doc.platform);
+        expect(motionOfSport(latest, 'diving').environment.platform).toBe(doc.platform);
         expect(latest.meta.title).toBe(doc.title);
         expect(latest.events).toEqual(doc.events);
       }),

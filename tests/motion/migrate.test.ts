@@ -16,6 +16,7 @@ import {
   serializeMotion,
   type MotionDocument,
   type MotionDocumentV1,
+  motionOfSport,
 } from '../../src/motion/document';
 import { VALID_V1 } from './arbitraries';
 
@@ -120,7 +121,7 @@ describe('the shipped motion files', () => {
     expect(raw.version).toBe(1);
     const doc = parseMotionJson(text);
     expect(doc.version).toBe(MOTION_VERSION);
-    expect(doc.environment.platform).toBe(raw.platform);
+    expect(motionOfSport(doc, 'diving').environment.platform).toBe(raw.platform);
     expect(doc.meta).toEqual({ title: raw.title });
     expect(doc.events).toEqual(raw.events);
   });

@@ -4,6 +4,7 @@ import { describe, expect, it } from 'vitest';
 import { parsePreset, parsePresetJson } from '../../src/motion/preset';
 import { rejection } from './rejection';
 import { simulateMotion } from '../../src/analysis/motionRun';
+import { motionOfSport } from '../../src/motion/document';
 
 const DIR = 'public/presets/diving';
 const good = () => JSON.parse(readFileSync(`${DIR}/first-dive.json`, 'utf8')) as Record<string, unknown>;
@@ -23,14 +24,14 @@ describe('presets', () => {
     for (const name of readdirSync(DIR).filter((f) => f.endsWith('.json'))) {
       const p = parsePresetJson(readFileSync(`${DIR}/${name}`, 'utf8'));
       const code = /\b(\d{3,4}[A-D])\b/.exec(p.motion.meta.title ?? '')?.[1];
-      const { report } = simulateMotion(p.motion);
+      const { report } = simulateMotion(motionOfSport(p.motion, 'diving'));
       expect([name, report.code, report.valid, report.problem]).toEqual([name, code, true, null]);
     }
   }, 120_000);
 
   it('the guided first dive is a forward dive on 5 m at a slow speed', () => {
     const p = parsePreset(good());
-    expect(p.motion.environment.platform).toBe(5);
+    expect(motionOfSport(p.motion, 'diving').environment.platform).toBe(5);
     expect(p.speed).toBeLessThanOrEqual(0.5);
     expect(p.motion.events.map((e) => e.action)).toEqual([
       'stand-forward',

@@ -8,7 +8,9 @@ import { describe, expect, it } from 'vitest';
 import { DiveSimulation } from '../../src/sports/diving/simulation';
 import { DIVER } from '../../src/sports/diving/diver';
 import { simulateMotion } from '../../src/analysis/motionRun';
-import { parseMotion } from '../../src/motion/document';
+import { motionOfSport, parseMotion } from '../../src/motion/document';
+
+const parseDivingMotion = (input: unknown) => motionOfSport(parseMotion(input), 'diving');
 
 /** A back takeoff at full effort from a crouch that has settled (0.5 s after it began). */
 const MAXIMAL_JUMP = [
@@ -94,7 +96,7 @@ describe('strength', () => {
   });
 
   it('a maximal jump from a settled crouch leaves at a jumper’s speed, from the soles, within 5 body weights', () => {
-    const doc = parseMotion({
+    const doc = parseDivingMotion({
       version: 3,
       sport: 'diving',
       environment: { platform: 5 },

@@ -19,6 +19,7 @@ import type { Character } from '../../src/sim/character/build';
 import type { Grip } from '../../src/sim/grip';
 import { handsOnShins } from '../../src/sports/diving/handGrip';
 import { parseMotionFileText } from '../../src/motion/file';
+import { motionOfSport } from '../../src/motion/document';
 import { diveInput } from '../../src/analysis/report';
 import { DiveSimulation } from '../../src/sports/diving/simulation';
 import { endStepFor, runEvents } from '../../src/sports/diving/simulateDive';
@@ -51,7 +52,9 @@ interface FlightMeasure {
 }
 
 function measureFlight(file: string): FlightMeasure | null {
-  const input = diveInput(parseMotionFileText(readFileSync(`${DIR}/${file}`, 'utf8')));
+  const input = diveInput(
+    motionOfSport(parseMotionFileText(readFileSync(`${DIR}/${file}`, 'utf8')), 'diving'),
+  );
   const sim = new DiveSimulation(input.platform, input.events[0]);
   const times: number[] = [];
   const Ls: Vec3[] = [];

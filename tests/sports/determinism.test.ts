@@ -5,14 +5,14 @@
 import { describe, expect, it } from 'vitest';
 import { execFileSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
-import { parseMotionJson } from '../../src/motion/document';
+import { motionOfSport, parseMotionJson } from '../../src/motion/document';
 import { runHash, simulateMotion } from '../../src/analysis/motionRun';
 import { runEvents } from '../../src/sports/diving/simulateDive';
 import { stepOf } from '../../src/sports/runEvents';
 import type { DiveSimulation, SimulationSnapshot } from '../../src/sports/diving/simulation';
 
 const FILE = 'public/motions/diving/203c-10m.json';
-const doc = parseMotionJson(readFileSync(FILE, 'utf8'));
+const doc = motionOfSport(parseMotionJson(readFileSync(FILE, 'utf8')), 'diving');
 
 describe('determinism', () => {
   const first = simulateMotion(doc);

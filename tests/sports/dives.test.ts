@@ -5,7 +5,7 @@
  */
 import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
-import { parseMotionJson } from '../../src/motion/document';
+import { motionOfSport, parseMotionJson } from '../../src/motion/document';
 import { simulateMotion } from '../../src/analysis/motionRun';
 
 const DIVES = [
@@ -19,7 +19,10 @@ const DIVES = [
 describe('the proof dives', () => {
   for (const dive of DIVES) {
     it(`${dive.file}.json is recognized as ${dive.code}, entering within 15 degrees of vertical`, () => {
-      const doc = parseMotionJson(readFileSync(`public/motions/diving/${dive.file}.json`, 'utf8'));
+      const doc = motionOfSport(
+        parseMotionJson(readFileSync(`public/motions/diving/${dive.file}.json`, 'utf8')),
+        'diving',
+      );
       if (dive.platform) expect(doc.environment.platform).toBe(dive.platform);
       const { report } = simulateMotion(doc);
       if (!report.valid) expect(report.problem).toMatch(/^not a real takeoff: /);

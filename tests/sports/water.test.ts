@@ -2,7 +2,7 @@
 import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { Vec3 } from 'cannon-es';
-import { parseMotionJson } from '../../src/motion/document';
+import { motionOfSport, parseMotionJson } from '../../src/motion/document';
 import { simulateDive } from '../../src/sports/diving/simulateDive';
 import { diveInput } from '../../src/analysis/report';
 import { makePlatform, PLATFORM_LENGTH, PLATFORM_WIDTH } from '../../src/sports/diving/environment';
@@ -23,7 +23,10 @@ describe('the diving environment', () => {
   });
 
   it('a dive is detected entering the water, slows under it and ends by itself', () => {
-    const doc = parseMotionJson(readFileSync('public/motions/diving/105b-10m.json', 'utf8'));
+    const doc = motionOfSport(
+      parseMotionJson(readFileSync('public/motions/diving/105b-10m.json', 'utf8')),
+      'diving',
+    );
     const run = simulateDive(diveInput(doc));
     const sim = run.simulation;
     const { touchdown, upperBodyUnderWater } = sim.pool.moments;

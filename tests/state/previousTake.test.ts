@@ -8,7 +8,7 @@
 import type { SportSetting } from '../../src/sports';
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { parseMotionJson } from '../../src/motion/document';
+import { motionOfSport, parseMotionJson } from '../../src/motion/document';
 import type { MotionReport } from '../../src/analysis/report';
 import {
   continuesMotion,
@@ -115,8 +115,14 @@ function nodeClient(): SimulationClient {
   return client as unknown as SimulationClient;
 }
 
-const DIVE = parseMotionJson(readFileSync('public/motions/diving/101b.json', 'utf8'));
-const OTHER = parseMotionJson(readFileSync('public/motions/diving/101a.json', 'utf8'));
+const DIVE = motionOfSport(
+  parseMotionJson(readFileSync('public/motions/diving/101b.json', 'utf8')),
+  'diving',
+);
+const OTHER = motionOfSport(
+  parseMotionJson(readFileSync('public/motions/diving/101a.json', 'utf8')),
+  'diving',
+);
 
 describe('the refiner keeps the previous take', () => {
   it('edit, undo, redo, a refused edit, another motion', async () => {
@@ -141,7 +147,7 @@ describe('the refiner keeps the previous take', () => {
     expect(await refiner.retime(last, DIVE.events[last].t + 0.1)).toBe(true);
     const edited = takes().current!;
     expect(takes().previous).toBe(first);
-    expect(edited.report.entryAngle).not.toBe(first.report.entryAngle);
+    expect((edited.report as MotionReport).entryAngle).not.toBe((first.report as MotionReport).entryAngle);
     expect(edited.recording.states).not.toBe(first.recording.states);
     expect(session.getState().report).toBe(edited.report);
     // the frames before the change are shared, the later ones differ

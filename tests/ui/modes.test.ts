@@ -38,8 +38,9 @@ describe('modes', () => {
     expect(resultCardShown(report, offline({ playing: false, cursor: 3, drawnTime: 2.0 }))).toBe(false);
     expect(resultCardShown(report, offline({ playing: false, cursor: 3, drawnTime: 3 }))).toBe(true);
     // no entry: at the end
-    expect(resultCardShown({ entryTime: null }, offline({ playing: true, drawnTime: 2.9 }))).toBe(false);
-    expect(resultCardShown({ entryTime: null }, offline({ playing: true, drawnTime: 3 }))).toBe(true);
+    const none = { sport: 'diving', entryTime: null } as never;
+    expect(resultCardShown(none, offline({ playing: true, drawnTime: 2.9 }))).toBe(false);
+    expect(resultCardShown(none, offline({ playing: true, drawnTime: 3 }))).toBe(true);
   });
 
   it('the inset shows the recording’s event at the cursor or the selected one, not the live dive’s', () => {

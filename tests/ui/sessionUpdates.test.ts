@@ -25,6 +25,7 @@ const clock = (behind: boolean, time = 1): Extract<FromWorker, { type: 'clock' }
   stats: {
     time,
     comHeight: 11,
+    speed: 0,
     somersaultDegrees: 0,
     twistDegrees: 0,
     action: 'stand-forward',

@@ -5,13 +5,16 @@
  */
 import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
-import { parseMotionJson } from '../../src/motion/document';
+import { motionOfSport, parseMotionJson } from '../../src/motion/document';
 import { recordingHash } from '../../src/analysis/report';
 import { simulateDive } from '../../src/sports/diving/simulateDive';
 import type { DiveEvent } from '../../src/sports/diving/simulation';
 import { firstChange, OfflineMotion } from '../../src/worker/offline';
 
-const doc = parseMotionJson(readFileSync('public/motions/diving/203c-10m.json', 'utf8'));
+const doc = motionOfSport(
+  parseMotionJson(readFileSync('public/motions/diving/203c-10m.json', 'utf8')),
+  'diving',
+);
 const platform = 10 as const;
 const base: DiveEvent[] = doc.events.map((e) => ({ ...e }));
 const fresh = (events: DiveEvent[]) => recordingHash(simulateDive({ platform, events }).simulation.recording);

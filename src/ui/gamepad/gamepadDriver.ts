@@ -78,14 +78,7 @@ export class GamepadDriver {
     const pressable = this.order.filter((a) => available[a] === null);
     const pointOf = (a: string): PadPoint =>
       this.store.getState().points[a] ?? session.lastPressed[a] ?? PAD_CENTRE;
-    for (const c of this.mapping.poll(
-      pad,
-      this.order,
-      pressable,
-      state.focus as string | null,
-      pointOf,
-      dt,
-    ))
+    for (const c of this.mapping.poll(pad, this.order, pressable, state.focus as string | null, pointOf, dt))
       this.apply(c);
     const focus = keptFocus(this.order, pressable, this.store.getState().focus as string | null);
     const glyph = faceGlyphs(pad.id);

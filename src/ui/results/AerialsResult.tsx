@@ -10,7 +10,9 @@ import { fixed, type ResultView } from './resultView';
 
 function ddText(report: AerialsReport): string {
   if (report.dd === null) return report.ddNote ? `– (${report.ddNote})` : '–';
-  return report.ddSource === 'fitted rule' ? `${report.dd.toFixed(3)} (from the fitted rule)` : report.dd.toFixed(3);
+  return report.ddSource === 'fitted rule'
+    ? `${report.dd.toFixed(3)} (from the fitted rule)`
+    : report.dd.toFixed(3);
 }
 
 /** "Landed.", "Crash: back-slap: the trunk touched the snow at 3.21 s" */
