@@ -24,7 +24,8 @@ export const MotionSchemaV1 = record(
     version: v.literal(1, (issue) => `${describeValue(issue.input)} is not version 1`),
     sport: v.literal(
       'diving',
-      (issue) => `${describeValue(issue.input)} is not supported (this app reads "diving")`,
+      (issue) =>
+        `${describeValue(issue.input)} is not supported in a version-1 motion (it is "diving" only; other sports are version 3)`,
     ),
     platform: v.picklist([5, 10], (issue) => `must be 5 or 10 ${got(issue)}`),
     events: EventsSchema,

@@ -76,7 +76,8 @@ export const MotionSchemaV2 = record(
     version: v.literal(2, (issue) => `${describeValue(issue.input)} is not version 2`),
     sport: v.literal(
       'diving',
-      (issue) => `${describeValue(issue.input)} is not supported (this app reads "diving")`,
+      (issue) =>
+        `${describeValue(issue.input)} is not supported in a version-2 motion (it is "diving" only; other sports are version 3)`,
     ),
     environment: EnvironmentSchema,
     events: EventsSchema,

@@ -4,11 +4,15 @@
  * one, every action can be reached from a start action by the sport's own rule, each gallery
  * motion is recognized as its code (but those the sport marks pending), and every action pressed
  * at the corners of [0,1]^2 simulates without blowing up. A new sport is tested by registering it.
+ * The motion the document and hash tests use is the sport's first gallery motion, or for a sport
+ * whose gallery is still being authored, one made by its own rule: each stage's first action, from
+ * the start to the deepest stage, pressed in turn.
  */
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import { execFileSync } from 'node:child_process';
-import { existsSync, readFileSync } from 'node:fs';
+import { existsSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { simulateMotion } from '../../src/analysis/motionRun';
 import {
@@ -24,7 +28,7 @@ import { STATE_STRIDE } from '../../src/sim/recording';
 import { SPORT_IDS, sportOf, type SportId } from '../../src/sports';
 import { engineOf } from '../../src/sports/engines';
 import { arbSportMotion } from '../motion/arbitraries';
-import { shortestSequences } from './sportPaths';
+import { reachableIn, shortestSequences } from './sportPaths';
 
 /** s between the presses of a path to an action (long enough for each to act, short enough to stay in the air) */
 const PRESS_SPACING = 0.35;
@@ -41,6 +45,28 @@ const galleryFiles = (sport: SportId) => {
 };
 const galleryDoc = (sport: SportId, file: string): MotionDocument =>
   parseMotionFileText(readFileSync(join(sportOf(sport).gallery.dir, file), 'utf8'));
+
+/** s between the presses of the motion made by the sport's rule (the diver's and skier's actions take 0.1-0.6 s) */
+const MADE_SPACING = 0.6;
+
+/**
+ * A motion of the sport: its first good gallery motion, else the longest of the shortest paths to
+ * its actions (start to deepest stage) in its initial environment, one press every MADE_SPACING.
+ */
+function sampleMotion(sport: SportId): MotionDocument {
+  const good = galleryFiles(sport).find((s) => !s.bad);
+  if (good) return galleryDoc(sport, good.file);
+  const def = sportOf(sport);
+  const env = def.environment.initial;
+  const longest = [...shortestSequences(def, env).values()].reduce((a, b) => (b.length > a.length ? b : a));
+  return parseMotion({
+    version: 3,
+    sport,
+    environment: env,
+    events: longest.map((action, i) => ({ t: i * MADE_SPACING, action, x: 0.5, y: 0.5 })),
+    meta: {},
+  });
+}
 
 describe.each(SPORT_IDS)('the sport %s', (sport) => {
   const def = sportOf(sport);
@@ -80,32 +106,40 @@ describe.each(SPORT_IDS)('the sport %s', (sport) => {
   });
 
   it('refuses another sport name with the sports this app reads', () => {
-    const doc = { ...galleryDoc(sport, galleryFiles(sport)[0].file), sport: 'curling' };
+    const doc = { ...sampleMotion(sport), sport: 'curling' };
     expect(() => parseMotion(doc)).toThrow(/sport "curling" is not supported \(this app reads "/);
   });
 
-  it('every action is reachable from a start action by the sport’s own rule', () => {
-    const paths = shortestSequences(def);
-    const unreachable = def.actions.filter((a) => !paths.has(a.id)).map((a) => a.id);
+  it('every action is reachable from a start action by the sport’s own rule, in one of its environments', () => {
+    const reach = reachableIn(def);
+    const unreachable = def.actions.filter((a) => !reach.has(a.id)).map((a) => a.id);
     expect(unreachable).toEqual([]);
-    for (const start of def.startActions) expect(paths.get(start)).toEqual([start]);
+    for (const start of def.startActions) expect(reach.get(start)?.path).toEqual([start]);
+    // the rule without an environment is no stricter than with one
+    const anywhere = shortestSequences(def);
+    for (const a of def.actions) expect(anywhere.has(a.id), a.id).toBe(true);
   });
 
   it('same hash twice in one process and in a fresh one', () => {
-    const slot = galleryFiles(sport).find((s) => !s.bad)!;
-    const doc = galleryDoc(sport, slot.file);
-    const first = simulateMotion(doc).report as { trajectoryHash: string };
-    const second = simulateMotion(doc).report as { trajectoryHash: string };
+    const doc = sampleMotion(sport);
+    const first = simulateMotion(doc).report;
+    const second = simulateMotion(doc).report;
+    expect(second.trajectoryHash).toMatch(/^[0-9a-f]{64}$/);
     expect(second.trajectoryHash).toBe(first.trajectoryHash);
-    const out = execFileSync('npx', ['tsx', 'src/cli/simulate.ts', join(def.gallery.dir, slot.file)], {
-      encoding: 'utf8',
-    });
+    // the fresh process reads the motion as a file, as a user's would be
+    const file = join(mkdtempSync(join(tmpdir(), `conformance-${sport}-`)), 'motion.json');
+    writeFileSync(file, serializeMotion(doc));
+    const out = execFileSync('npx', ['tsx', 'src/cli/simulate.ts', file], { encoding: 'utf8' });
     expect(JSON.parse(out).trajectoryHash).toBe(first.trajectoryHash);
   }, 120_000);
 
   it('each gallery motion is recognized as its code, but those the sport marks pending', () => {
-    const slots = galleryFiles(sport).filter((s) => !s.bad);
-    expect(slots.length).toBeGreaterThan(0);
+    // every slot the sport lists has its motion file
+    for (const slot of def.gallery.slots)
+      expect(existsSync(join(def.gallery.dir, slot.file)), `${sport}: ${slot.file}`).toBe(true);
+    const slots = def.gallery.slots.filter((s) => !s.bad);
+    // a gallery still being authored lists no slot yet, and marks its every code pending
+    if (slots.length === 0) expect(def.gallery.pending.length).toBeGreaterThan(0);
     for (const slot of slots) {
       const doc = galleryDoc(sport, slot.file);
       const run = engine.simulate(doc.environment, doc.events);
@@ -117,10 +151,10 @@ describe.each(SPORT_IDS)('the sport %s', (sport) => {
   }, 300_000);
 
   it('every action at each corner of [0,1]^2 simulates stably', () => {
-    const paths = shortestSequences(def);
-    const env = def.environment.initial;
+    const reach = reachableIn(def);
     for (const action of def.actions) {
-      const path = paths.get(action.id)!;
+      // in the first environment it is reached in (the initial one for every diving action)
+      const { environment: env, path } = reach.get(action.id)!;
       for (const [x, y] of [
         [0, 0],
         [0, 1],

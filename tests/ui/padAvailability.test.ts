@@ -38,8 +38,8 @@ describe('padAvailability', () => {
   });
 
   it('in the air: any aerial position or extension, never back to the platform', () => {
-    for (const current of ['takeoff-backward', 'tuck', 'straight-extend'] as const) {
-      const pressed = ['stand-backward', 'crouch-arms-down', 'takeoff-backward', current];
+    for (const after of [[], ['tuck'], ['tuck', 'straight-extend']]) {
+      const pressed = ['stand-backward', 'crouch-arms-down', 'takeoff-backward', ...after];
       const a = padAvailability(DIVING, 'running', pressed, FIVE);
       expect(enabled(a)).toEqual(AERIALS_AND_EXTENSIONS);
       expect(a['crouch-arms-down']).toMatch(/cannot follow/);

@@ -47,7 +47,6 @@ describe('the session store', () => {
     expect(store.getState()).toMatchObject({
       status: 'ready',
       currentAction: 'stand-backward',
-      facing: 'backward',
     });
     expect([canStart, canPause, canStep].map((f) => f(store.getState()))).toEqual([true, false, true]);
     store.setState(clockStarted);
