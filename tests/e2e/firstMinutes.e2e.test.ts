@@ -117,7 +117,7 @@ describe('the first five minutes in a browser', () => {
     expectCardOnlyAfterEntry(link);
     // the card names the report's dive (which dive the shipped motion makes is the physics' business)
     const code = (r: Page) => r.evaluate(() => window.__ap!.state().report?.code ?? 'no dive number');
-    expect(await a.page.getByTestId('dive-code').textContent()).toBe(await code(a.page));
+    expect(await a.page.getByTestId('motion-code').textContent()).toBe(await code(a.page));
     expect(a.problems).toEqual([]);
     await a.page.close();
 
@@ -125,7 +125,7 @@ describe('the first five minutes in a browser', () => {
     await waitForView(b.page);
     const demo = await watchPlayback(b.page);
     expectCardOnlyAfterEntry(demo);
-    expect(await b.page.getByTestId('dive-code').textContent()).toBe(await code(b.page));
+    expect(await b.page.getByTestId('motion-code').textContent()).toBe(await code(b.page));
     recordMeasurement('linkPlayback', {
       shareLinkEntry: link.entryTime,
       demoEntry: demo.entryTime,

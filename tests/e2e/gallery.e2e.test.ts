@@ -84,7 +84,7 @@ describe('the gallery in a browser', () => {
     await expect
       .poll(() => page.evaluate(() => window.__ap!.refiner.playhead.time), { timeout: 10_000 })
       .toBeGreaterThan(0.2);
-    expect(await page.getByRole('region', { name: 'result' }).getByTestId('dive-code').textContent()).toBe(
+    expect(await page.getByRole('region', { name: 'result' }).getByTestId('motion-code').textContent()).toBe(
       '101B',
     );
     const hash = await page.evaluate(() => window.__ap!.state().report?.trajectoryHash);

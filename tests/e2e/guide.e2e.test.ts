@@ -93,7 +93,7 @@ describe('the guided first dive', () => {
     // the result card is on screen, and explained from the report
     const card = page.getByRole('region', { name: 'result' });
     await card.waitFor();
-    expect(await card.getByTestId('dive-code').textContent()).toBe('101A');
+    expect(await card.getByTestId('motion-code').textContent()).toBe('101A');
     const lines = await page.getByTestId('guide-result').locator('li').allTextContents();
     expect(lines[0]).toContain('101A');
     expect(lines.join(' ')).toContain(FIRST_DIVE.result);

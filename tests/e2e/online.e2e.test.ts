@@ -151,7 +151,7 @@ describe('the online mode in a browser', () => {
       expect(e.y).toBeCloseTo(presses[i].y, 2);
     });
     expect(s.stats?.phase).toBe('water');
-    const code = await card.getByTestId('dive-code').textContent();
+    const code = await card.getByTestId('motion-code').textContent();
     expect(code).toMatch(/^[1-5]\d{2,3}[A-D]$/);
     expect(code).toBe(s.report?.code);
     await expect.poll(() => card.textContent()).toMatch(/flight time\s*\d\.\d\d s/);
