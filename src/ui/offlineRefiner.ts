@@ -8,6 +8,7 @@
  */
 import type { SimulationClient, ResimulationAnswer } from '../worker/client';
 import type { MotionEventData } from '../worker/protocol';
+import type { LinkGeometry } from '../sim/character/geometry';
 import { FRAME_BODY_STRIDE } from '../worker/protocol';
 import type { OfflineStore } from '../state/offlineStore';
 import type { PadPoint, SessionStore } from '../state/sessionStore';
@@ -19,6 +20,10 @@ import { createTakeStore, tookRecording, type TakeCause } from '../state/previou
 import { impactWatchFor, type OnlineSessionDriver } from './onlineSession';
 import { Playhead } from './playhead';
 import type { MotionWords } from '../motion/document';
+
+/** Whether two characters' links are the same shapes (the same athlete, whatever its pose). */
+const sameGeometry = (a: readonly LinkGeometry[] | null, b: readonly LinkGeometry[]): boolean =>
+  a !== null && a.length === b.length && JSON.stringify(a) === JSON.stringify(b);
 
 /** ms between the cursor's mirrored updates while playing */
 const CURSOR_EVERY_MS = 100;
@@ -159,7 +164,8 @@ export class OfflineRefiner {
   /** The whole recording into the view's frame buffer and a new impact watch (the splash, the spray); the report in. */
   private showRecording(answer: Extract<ResimulationAnswer, { type: 'resimulated' }>): void {
     const { online } = this;
-    if (!online.frames || online.frames.bodies !== answer.geometry.length) online.adopt(answer.geometry);
+    // another athlete (a skier's recording over a live diver): its own model, frames and watch
+    if (!online.frames || !sameGeometry(online.geometry, answer.geometry)) online.adopt(answer.geometry);
     online.frames!.clear();
     online.frames!.push(0, this.frameInterval, answer.frameCount, this.states);
     const watch = impactWatchFor(answer.geometry, this.session.getState().setting);

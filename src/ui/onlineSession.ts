@@ -226,7 +226,8 @@ export class OnlineSessionDriver {
     this.waitingPreview = null;
     if (!request) return;
     this.previewInFlight = true;
-    void this.client.preview(request.action, request.point.x, request.point.y).then((states) => {
+    const sport = this.state.setting.sport;
+    void this.client.preview(sport, request.action, request.point.x, request.point.y).then((states) => {
       this.previewInFlight = false;
       request.resolve(states.length > 0 ? states : null);
       this.sendPreview();

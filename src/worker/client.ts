@@ -3,7 +3,7 @@
  * frames into a buffer the render loop samples, and listeners for the clock and the end of a dive.
  * Frames never pass through React state.
  */
-import type { SportSetting } from '../sports';
+import type { SportId, SportSetting } from '../sports';
 import type { LinkGeometry } from '../sim/character/geometry';
 import type { FromWorker, MotionEventData, ToWorker } from './protocol';
 import type { ExportRecording } from '../export/recording';
@@ -73,11 +73,11 @@ export class SimulationClient {
     });
   }
 
-  preview(action: string, x: number, y: number): Promise<Float32Array> {
+  preview(sport: SportId, action: string, x: number, y: number): Promise<Float32Array> {
     const requestId = this.nextRequest++;
     return new Promise((resolve) => {
       this.pending.set(requestId, (m) => resolve(m.type === 'preview' ? m.states : new Float32Array()));
-      this.send({ type: 'preview', action, x, y, requestId });
+      this.send({ type: 'preview', sport, action, x, y, requestId });
     });
   }
 

@@ -6,7 +6,7 @@
 import type { LinkGeometry } from '../sim/character/geometry';
 import type { SportReportOf } from '../sports/engines';
 import type { ExportRecording } from '../export/recording';
-import type { SportSetting } from '../sports';
+import type { SportId, SportSetting } from '../sports';
 
 /** Numbers per body in a frame: px py pz qx qy qz qw (m, unit quaternion). */
 export const FRAME_BODY_STRIDE = 7;
@@ -31,8 +31,8 @@ export type ToWorker =
   | { type: 'step'; ms: number }
   /** simulated seconds per wall second: 1, 0.5, 0.25, 0.1 */
   | { type: 'speed'; speed: number }
-  /** the pose an action at (x, y) would aim for, drawn in the inset */
-  | { type: 'preview'; action: string; x: number; y: number; requestId: number }
+  /** the pose an action of the sport on screen at (x, y) would aim for, drawn in the inset */
+  | { type: 'preview'; sport: SportId; action: string; x: number; y: number; requestId: number }
   /** offline: simulate a whole motion (answers 'resimulated' from frame 0) */
   | { type: 'load'; setting: SportSetting; events: MotionEventData[]; requestId: number }
   /** offline: the edited events; resimulates from the snapshot before the earliest change */

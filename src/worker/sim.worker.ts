@@ -11,7 +11,7 @@ import { OfflineMotion, type Resimulation } from './offline';
 import { characterGeometry } from '../sim/character/geometry';
 import type { FromWorker, ToWorker } from './protocol';
 import { exportRecording } from './exportRecording';
-import { INITIAL_SETTING, type SportId } from '../sports';
+import type { SportId } from '../sports';
 import { engineOf } from '../sports/engines';
 
 const TICK_MS = 8;
@@ -175,8 +175,8 @@ function handle(msg: ToWorker): void {
       return;
     }
     case 'preview': {
-      const sport = (session ?? offline)?.setting.sport ?? INITIAL_SETTING.sport;
-      const states = previewFor(sport).pose(msg.action, msg.x, msg.y);
+      // the sport on screen: a link of another sport may be on the timeline over a live session
+      const states = previewFor(msg.sport).pose(msg.action, msg.x, msg.y);
       post({ type: 'preview', requestId: msg.requestId, states }, [states.buffer]);
       return;
     }

@@ -70,7 +70,10 @@ describe('simulate CLI', () => {
       ],
       ['{"version":4}', /made by a newer version of Animation Palette/],
       // version 3 names its sport first, with the sports this app reads
-      ['{"version":3,"sport":"skiing"}', /sport "skiing" is not supported \(this app reads "diving" and "aerials"\)/],
+      [
+        '{"version":3,"sport":"skiing"}',
+        /sport "skiing" is not supported \(this app reads "diving" and "aerials"\)/,
+      ],
       // every field valid, the action order not (issue 16): the decoder's sentence, not a stack trace
       [
         '{"version":2,"sport":"diving","environment":{"platform":5},"meta":{},"events":[{"t":0,"action":"stand-forward","x":0.5,"y":0.5},{"t":0.3,"action":"pike","x":0,"y":0}]}',

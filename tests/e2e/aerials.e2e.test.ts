@@ -12,6 +12,7 @@ import type { Page } from 'playwright-core';
 import { deflateSync } from 'fflate';
 import { browserForFile } from './browser';
 import {
+  expectSceneDrawn,
   openApp,
   pad,
   pressPad,
@@ -147,6 +148,7 @@ describe('freestyle aerial skiing in a browser', () => {
     const original = await replay(page);
     expect(original.hash).toBe(report.trajectoryHash);
     expect(await page.getByTestId('motion-notice').count()).toBe(0);
+    expect(s.error).toBeNull();
     const nodeHash = new OfflineMotion(s.setting, original.events).report().trajectoryHash;
     recordMeasurement('trajectoryHashAerials', { browser: original.hash, node: nodeHash });
     expect(nodeHash).toBe(original.hash);
@@ -167,6 +169,21 @@ describe('freestyle aerial skiing in a browser', () => {
     const again = b.page.getByRole('region', { name: 'result' });
     await again.waitFor({ timeout: 120_000 });
     expect(await again.getByTestId('motion-code').textContent()).toBe(report.code ?? 'no jump code');
+    // scrubbed back to the kicker and on to the landing hill, from the side and from behind: the
+    // site is drawn round the skier
+    await again.getByRole('button', { name: 'Fold' }).click();
+    for (const [t, camera] of [
+      [5.9, 'side'],
+      [8.5, 'follow'],
+      [7.5, 'front'],
+    ] as const) {
+      await b.page.getByRole('group', { name: 'camera' }).getByRole('button', { name: camera }).click();
+      await b.page.evaluate((at) => window.__ap!.refiner.seek(at), t);
+      await b.page.waitForTimeout(400);
+      await expectSceneDrawn(b.page, `${RESULTS_DIR}/aerials-${camera}-${t}s.png`);
+    }
+    // nothing went wrong on the way (the inset previews the skier's pose, not a diver's)
+    expect((await sessionState(b.page)).error).toBeNull();
     expect(b.problems).toEqual([]);
     await b.page.close();
   }, 300_000);

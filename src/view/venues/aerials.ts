@@ -74,7 +74,8 @@ function snowStrip(profile: SiteProfile, half: number, drop: number, colours: (z
     colour.set([...rgb, ...rgb], i * 6);
     if (i > 0) {
       const a = 2 * (i - 1);
-      index.push(a, a + 1, a + 2, a + 1, a + 3, a + 2);
+      // anticlockwise seen from above: the snow's face is its top
+      index.push(a, a + 2, a + 1, a + 1, a + 2, a + 3);
     }
   });
   const geometry = new BufferGeometry();
