@@ -4,6 +4,11 @@ import { describe, expect, it } from 'vitest';
 import { OnlineSession, PosePreview } from '../../src/worker/session';
 import { ImpactWatch } from '../../src/ui/impactWatch';
 import { DIVING_VENUE } from '../../src/view/venues/diving';
+import { AERIALS_VENUE } from '../../src/view/venues/aerials';
+import { siteProfile } from '../../src/view/venues/aerialsSite';
+import { characterGeometry } from '../../src/sim/character/geometry';
+import { recordingFrames } from '../../src/worker/frames';
+import { STRAIGHT_JUMP } from '../sports/aerials/skierHelpers';
 import { convexHull, sideFigure } from '../../src/ui/insetFigure';
 
 describe('ImpactWatch', () => {
@@ -44,6 +49,27 @@ describe('ImpactWatch', () => {
     expect(watch.impact!.pose.head[1]).toBeLessThan(watch.impact!.pose.feet[1]);
     expect(watch.impact!.speed).toBeGreaterThan(5);
     expect(session.report().code).toBe('101A');
+  });
+
+  it("finds a skier's touchdown on the landing hill, not its ride down the in-run and over the kicker", () => {
+    const env = { kicker: 'small' } as const;
+    const run = engineOf('aerials').simulate(env, STRAIGHT_JUMP);
+    const rec = run.simulation.recording;
+    const watch = new ImpactWatch(
+      characterGeometry(run.simulation.character),
+      engineOf('aerials').landmarks,
+      AERIALS_VENUE.impactSurface(env),
+    );
+    const frames = recordingFrames(rec, 0);
+    watch.push(frames.t0, frames.interval, frames.count, frames.states);
+    const takeoff = rec.moments.lastSupportContact!;
+    const touchdown = rec.moments.touchdown!;
+    expect(watch.impact).not.toBeNull();
+    // measured: the bounding boxes reach the snow within a few frames of the physics' first contact
+    expect(watch.impact!.time).toBeGreaterThan(takeoff);
+    expect(Math.abs(watch.impact!.time - touchdown)).toBeLessThan(0.05);
+    // on the landing area, past the knoll
+    expect(watch.impact!.pose.pelvis[2]).toBeGreaterThan(siteProfile('small').knoll.z);
   });
 });
 
