@@ -1,12 +1,22 @@
 /**
- * The edits of a dive's events on the timeline, as pure functions: retime an event (kept between
- * its neighbours, the first stand fixed at t = 0, times on whole milliseconds), move its point on
- * the pad, insert an action at a time, delete an event. Each returns the new events, or the reason the edit is refused (the action
- * table's sequenceProblem), so a refused edit changes nothing.
+ * The edits of a motion's events on the timeline, as pure functions: retime an event (kept between
+ * its neighbours, the start fixed at t = 0, times on whole milliseconds), move its point on the
+ * pad, insert an action at a time, delete an event. Each returns the new events, or the reason the
+ * edit is refused (the sport's rule for which action may follow which, given the environment:
+ * sequenceOf), so a refused edit changes nothing.
  */
-import { sequenceProblem } from '../sports/diving/actions';
+import { sportOf, type SportSetting } from '../sports';
 import type { MotionEventData } from '../worker/protocol';
 import type { PadPoint } from './sessionStore';
+
+/** Why a sequence of action ids cannot be simulated (null when it can). */
+export type SequenceRule = (ids: readonly string[]) => string | null;
+
+/** The rule of a setting: its sport's, in its environment. */
+export const sequenceOf =
+  (setting: SportSetting): SequenceRule =>
+  (ids) =>
+    sportOf(setting.sport).sequenceProblem(ids, setting.environment);
 
 export type EditResult = { events: MotionEventData[] } | { refused: string };
 
@@ -28,41 +38,62 @@ export function clampedTime(
   return ms(Math.min(hi, Math.max(lo, ms(t))));
 }
 
-function checked(events: MotionEventData[]): EditResult {
-  const problem = sequenceProblem(events.map((e) => e.action));
+function checked(rule: SequenceRule, events: MotionEventData[]): EditResult {
+  const problem = rule(events.map((e) => e.action));
   return problem ? { refused: problem } : { events };
 }
 
-export function retimed(events: readonly MotionEventData[], i: number, t: number, end?: number): EditResult {
+export function retimed(
+  rule: SequenceRule,
+  events: readonly MotionEventData[],
+  i: number,
+  t: number,
+  end?: number,
+): EditResult {
   if (!events[i]) return { refused: `there is no event ${i + 1}` };
-  return checked(events.map((e, k) => (k === i ? { ...e, t: clampedTime(events, i, t, end) } : e)));
+  return checked(
+    rule,
+    events.map((e, k) => (k === i ? { ...e, t: clampedTime(events, i, t, end) } : e)),
+  );
 }
 
-export function repointed(events: readonly MotionEventData[], i: number, p: PadPoint): EditResult {
+export function repointed(
+  rule: SequenceRule,
+  events: readonly MotionEventData[],
+  i: number,
+  p: PadPoint,
+): EditResult {
   if (!events[i]) return { refused: `there is no event ${i + 1}` };
-  return checked(events.map((e, k) => (k === i ? { ...e, x: p.x, y: p.y } : e)));
+  return checked(
+    rule,
+    events.map((e, k) => (k === i ? { ...e, x: p.x, y: p.y } : e)),
+  );
 }
 
-/** A new event of `action` at time t (whole ms, after the first stand), at `p` on its pad. */
+/** A new event of `action` at time t (whole ms, after the start), at `p` on its pad. */
 export function inserted(
+  rule: SequenceRule,
   events: readonly MotionEventData[],
   t: number,
   action: MotionEventData['action'],
   p: PadPoint,
 ): EditResult {
   const at = ms(t);
-  if (!(at > 0)) return { refused: 'move the cursor past the first stand to insert an action' };
+  if (!(at > 0)) return { refused: 'move the cursor past the start to insert an action' };
   const found = events.findIndex((e) => e.t > at);
   const i = found < 0 ? events.length : found;
   const next = [...events.slice(0, i), { t: at, action, x: p.x, y: p.y }, ...events.slice(i)];
   next[i] = { ...next[i], t: clampedTime(next, i, at) };
-  return checked(next);
+  return checked(rule, next);
 }
 
-export function removed(events: readonly MotionEventData[], i: number): EditResult {
+export function removed(rule: SequenceRule, events: readonly MotionEventData[], i: number): EditResult {
   if (!events[i]) return { refused: `there is no event ${i + 1}` };
-  if (events.length === 1) return { refused: 'a dive needs at least its stand' };
-  return checked(events.filter((_, k) => k !== i));
+  if (events.length === 1) return { refused: 'a motion needs at least its start' };
+  return checked(
+    rule,
+    events.filter((_, k) => k !== i),
+  );
 }
 
 /** The same events (times, actions and points)? */

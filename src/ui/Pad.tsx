@@ -161,7 +161,7 @@ export function Pad({
       {hover && !disabled && <span className="pad-hover" style={at(hover)} aria-hidden="true" />}
       <span id={descriptionId} className="visually-hidden">
         {`${action.note}. ${axisText('x', action.x)}; ${axisText('y', action.y)}. Point: ${pointText(point, action.x, action.y)}. A press ${does}.${glyph ? ` Gamepad button ${glyph}.` : ''}`}
-        {guide ? ` The guided dive waits for this pad, at ${pointText(guide, action.x, action.y)}.` : ''}
+        {guide ? ` The guide waits for this pad, at ${pointText(guide, action.x, action.y)}.` : ''}
       </span>
       {disabled && (
         <span id={reasonId} role="tooltip" className="pad-reason">

@@ -5,7 +5,7 @@
  * its recording's trajectory hash differs from the one stored in it, the user is told. At start,
  * without a link or demo, the motion saved before the reload comes back.
  */
-import { settingOf } from '../sports';
+import { settingOf, sportOf } from '../sports';
 import { parseMotionJson, wordsOf, type MotionDocument } from '../motion/document';
 import { decodeMotionLink } from '../motion/link';
 import { parseMotionFile, type MotionFileLike } from '../motion/file';
@@ -83,7 +83,8 @@ export class MotionOpener {
       if (next.status === prev.status) return;
       if (next.status === 'finished') {
         const doc = motionDocument(next.setting, next.events, next.report?.trajectoryHash ?? null);
-        void this.open(doc, 'The dive replayed offline', 'retake');
+        const motion = sportOf(next.setting.sport).words.motion;
+        void this.open(doc, `The ${motion} replayed offline`, 'retake');
       } else if (next.status === 'loading') this.refiner.close();
     });
   }

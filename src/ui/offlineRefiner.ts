@@ -14,7 +14,15 @@ import type { OfflineStore } from '../state/offlineStore';
 import type { PadPoint, SessionStore } from '../state/sessionStore';
 import { sameSetting, type SportSetting } from '../sports';
 import { canRedo, canUndo, dropped, historyOf, recorded, redone, undone } from '../state/history';
-import { inserted, removed, repointed, retimed, sameEvents, type EditResult } from '../state/timelineEdits';
+import {
+  inserted,
+  removed,
+  repointed,
+  retimed,
+  sameEvents,
+  sequenceOf,
+  type EditResult,
+} from '../state/timelineEdits';
 import { outcomeTime } from '../sports/outcome';
 import { createTakeStore, tookRecording, type TakeCause } from '../state/previousTake';
 import { impactWatchFor, type OnlineSessionDriver } from './onlineSession';
@@ -54,6 +62,11 @@ export class OfflineRefiner {
 
   private get state() {
     return this.store.getState();
+  }
+
+  /** the rule the timeline's edits follow: the sport's of the motion on it, in its environment */
+  private get rule() {
+    return sequenceOf(this.session.getState().setting);
   }
 
   /**
@@ -203,25 +216,25 @@ export class OfflineRefiner {
   }
 
   retime(i: number, t: number): Promise<boolean> {
-    return this.apply(retimed(this.state.history.present, i, t, this.state.duration));
+    return this.apply(retimed(this.rule, this.state.history.present, i, t, this.state.duration));
   }
 
   /** Moves the selected event (if it is of `action`) to `point` on its pad. */
   repoint(i: number, point: PadPoint): Promise<boolean> {
-    return this.apply(repointed(this.state.history.present, i, point));
+    return this.apply(repointed(this.rule, this.state.history.present, i, point));
   }
 
   /** Inserts `action` at the playhead's time, at `point` on its pad; the new event is selected. */
   insert(action: string, point: PadPoint): Promise<boolean> {
     const before = this.state.history.present;
-    const result = inserted(before, this.playhead.time, action, point);
+    const result = inserted(this.rule, before, this.playhead.time, action, point);
     // the one event not in the list before is the new one
     const at = 'events' in result ? result.events.findIndex((e) => !before.includes(e)) : -1;
     return this.apply(result, at >= 0 ? at : null);
   }
 
   remove(i: number): Promise<boolean> {
-    return this.apply(removed(this.state.history.present, i), null);
+    return this.apply(removed(this.rule, this.state.history.present, i), null);
   }
 
   undo(): Promise<boolean> {

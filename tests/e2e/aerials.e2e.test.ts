@@ -17,11 +17,14 @@ import {
   pad,
   pressPad,
   sessionState,
+  waitForAutosave,
   waitForRecording,
   waitForStatus,
   waitForView,
 } from './appPage';
 import { recordMeasurement, RESULTS_DIR } from './measurements';
+import { readFileSync } from 'node:fs';
+import { parseMotionJson } from '../../src/motion/document';
 import { encodeBase64url } from '../../src/motion/base64url';
 import { LEGACY_LINK_PREFIX } from '../../src/motion/link';
 import { OfflineMotion } from '../../src/worker/offline';
@@ -154,9 +157,55 @@ describe('freestyle aerial skiing in a browser', () => {
     expect(nodeHash).toBe(original.hash);
     await page.screenshot({ path: `${RESULTS_DIR}/aerials-result.png` });
 
+    // exported as a motion file: an aerials document with the replay's hash
+    const [download] = await Promise.all([
+      page.waitForEvent('download'),
+      page.getByRole('button', { name: 'Export' }).click(),
+    ]);
+    const file = (await download.path())!;
+    const exported = parseMotionJson(readFileSync(file, 'utf8'));
+    expect([exported.sport, exported.environment, exported.meta.trajectoryHash]).toEqual([
+      'aerials',
+      { kicker: 'small' },
+      original.hash,
+    ]);
+    // the timeline edits the jump by aerials' rule: the landing 0.1 s later is resimulated (from the
+    // snapshot before it) to another trajectory; undo brings the jump back bit for bit, redo the edit
+    await page.evaluate(() => window.__ap!.refiner.retime(3, 6.8));
+    await waitForRecording(page);
+    const edited = await replay(page);
+    expect(edited.events[3].t).toBeCloseTo(6.8, 6);
+    expect(edited.hash).not.toBe(original.hash);
+    expect((await page.evaluate(() => window.__ap!.offline().lastSteps))!).toBeLessThan(9000);
+    await page.evaluate(() => window.__ap!.refiner.undo());
+    await waitForRecording(page);
+    expect(await replay(page)).toEqual(original);
+    await page.evaluate(() => window.__ap!.refiner.redo());
+    await waitForRecording(page);
+    expect(await replay(page)).toEqual(edited);
+    await waitForAutosave(page);
+    // the exported file imported: the jump as it was; the edited one goes to Recent
+    await page.getByLabel('motion file to import').setInputFiles(file);
+    await waitForRecording(page);
+    expect(await replay(page)).toEqual(original);
+    // kept in this browser: a reload brings it back
+    await waitForAutosave(page);
+    await page.reload();
+    await waitForRecording(page);
+    expect(await replay(page)).toEqual(original);
+
     await page.getByRole('button', { name: 'Share' }).click();
     const link = await page.getByRole('textbox', { name: 'share link' }).inputValue();
     expect(link).toContain('#m2.');
+    // the edited jump reopens from Recent, named by its events and kicker
+    await page.getByText(/^Recent \([1-9]\d*\)$/).click();
+    await page
+      .getByRole('button', { name: /^4 events, small kicker/ })
+      .first()
+      .click();
+    await expect.poll(async () => (await replay(page)).events).toEqual(edited.events);
+    await waitForRecording(page);
+    expect((await replay(page)).hash).toBe(edited.hash);
     expect(problems).toEqual([]);
     await page.close();
 

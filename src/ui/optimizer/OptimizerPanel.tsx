@@ -74,7 +74,7 @@ export function OptimizerPanel() {
     selected === null || !event
       ? 'select an event on the timeline to optimize it'
       : selected === 0
-        ? 'the first stand starts the dive: select a later event'
+        ? 'the start begins the motion: select a later event'
         : !(Number.isInteger(n) && n >= MIN_SAMPLES && n <= MAX_SAMPLES)
           ? `samples: a whole number from ${MIN_SAMPLES} to ${MAX_SAMPLES}`
           : !(r > 0 && r <= maxRange(parameter))
