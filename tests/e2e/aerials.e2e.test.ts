@@ -94,8 +94,9 @@ describe('freestyle aerial skiing in a browser', () => {
     await pressPad(page, labelOf(start.action), start.x, start.y);
     await page.evaluate(() => (window as unknown as { started?: Promise<void> }).started);
     for (const [i, e] of rest.entries()) {
+      // the live clock steps whole milliseconds: the press applies at the millisecond of e.t
       const stats = await page.evaluate((t) => window.__ap!.stepTo(t), e.t);
-      expect(stats?.time).toBeCloseTo(e.t, 6);
+      expect(stats?.time).toBeCloseTo(Math.round(e.t * 1000) / 1000, 6);
       if (e.action === 'takeoff-forward') {
         // on the table, rolling at the speed of a single's start, measured from the table's height
         await expect.poll(() => hud(page, 'speed')).toMatch(/^\d+\.\d km\/h$/);
@@ -169,14 +170,18 @@ describe('freestyle aerial skiing in a browser', () => {
       { kicker: 'small' },
       original.hash,
     ]);
-    // the timeline edits the jump by aerials' rule: the landing 0.1 s later is resimulated (from the
-    // snapshot before it) to another trajectory; undo brings the jump back bit for bit, redo the edit
-    await page.evaluate(() => window.__ap!.refiner.retime(3, 6.8));
+    // the timeline edits the jump by aerials' rule: its last event 50 ms later is resimulated (from
+    // the snapshot before it) to another trajectory; undo brings the jump back bit for bit, redo the edit
+    const last = STRAIGHT_JUMP.length - 1;
+    const later = Math.round((original.events[last].t + 0.05) * 1000) / 1000;
+    await page.evaluate(([i, t]) => window.__ap!.refiner.retime(i, t), [last, later]);
     await waitForRecording(page);
     const edited = await replay(page);
-    expect(edited.events[3].t).toBeCloseTo(6.8, 6);
+    expect(edited.events[last].t).toBeCloseTo(later, 6);
     expect(edited.hash).not.toBe(original.hash);
-    expect((await page.evaluate(() => window.__ap!.offline().lastSteps))!).toBeLessThan(9000);
+    // from the snapshot before the edited event, not from the start
+    const { lastSteps, duration } = await page.evaluate(() => window.__ap!.offline());
+    expect(lastSteps!).toBeLessThanOrEqual(Math.round((duration - original.events[last].t) * 1000) + 20);
     await page.evaluate(() => window.__ap!.refiner.undo());
     await waitForRecording(page);
     expect(await replay(page)).toEqual(original);
@@ -186,6 +191,8 @@ describe('freestyle aerial skiing in a browser', () => {
     await waitForAutosave(page);
     // the exported file imported: the jump as it was; the edited one goes to Recent
     await page.getByLabel('motion file to import').setInputFiles(file);
+    // (the edited jump's recording is still on screen until the import's is in)
+    await expect.poll(async () => (await replay(page)).events).toEqual(original.events);
     await waitForRecording(page);
     expect(await replay(page)).toEqual(original);
     // kept in this browser: a reload brings it back
@@ -200,7 +207,7 @@ describe('freestyle aerial skiing in a browser', () => {
     // the edited jump reopens from Recent, named by its events and kicker
     await page.getByText(/^Recent \([1-9]\d*\)$/).click();
     await page
-      .getByRole('button', { name: /^4 events, small kicker/ })
+      .getByRole('button', { name: new RegExp(`^${STRAIGHT_JUMP.length} events, small kicker`) })
       .first()
       .click();
     await expect.poll(async () => (await replay(page)).events).toEqual(edited.events);
