@@ -1,6 +1,9 @@
 /** The optimizer panel's sentences: the timing window in ms, a one-sample window, the cost as RMS degrees. */
 import { describe, expect, it } from 'vitest';
 import { costText, isApplied, windowText } from '../../src/ui/optimizer/optimizerText';
+import { METRIC_WORDS } from '../../src/ui/optimizer/metricWords';
+import { SPORT_IDS } from '../../src/sports';
+import { engineOf } from '../../src/sports/engines';
 
 const samples = [0.8, 0.815, 0.83, 0.845, 0.86, 0.875, 0.89, 0.905, 0.92].map((value) => ({
   value,
@@ -46,5 +49,13 @@ describe('the optimizer’s "Applied"', () => {
     ).toBe(true);
     // undone: the events are the ones before
     expect(isApplied(after, before)).toBe(false);
+  });
+
+  it("names each sport's metric as its engine does, and a landing cost as the landing error it is", () => {
+    for (const sport of SPORT_IDS) expect(METRIC_WORDS[sport].label).toBe(engineOf(sport).metric.label);
+    expect(METRIC_WORDS.diving.costText(8.229)).toBe(costText(8.229));
+    expect(METRIC_WORDS.aerials.costText(((10 * Math.PI) / 180) ** 2)).toBe(
+      '0.0305 rad² (10.0° RMS landing error)',
+    );
   });
 });

@@ -1,5 +1,5 @@
 /**
- * The optimizer's plot (SVG): the entry cost C of each sample against the sampled values, the
+ * The optimizer's plot (SVG): the sport's cost (diving's entry cost C) of each sample against the sampled values, the
  * timing window shaded (the values whose cost stays within the tolerance of the best), the
  * tolerance's level, the present value as a dashed line and the best (refined) value as a marker.
  * C is drawn on a log scale: a missed timing costs a hundred times a clean one, and on a linear
@@ -7,12 +7,13 @@
  */
 import { WINDOW_TOLERANCE, type OptimizeResult } from '../../analysis/optimize';
 import { PARAMETER_NAMES, valueText } from './optimizerText';
+import type { MetricWords } from './metricWords';
 
 const W = 360;
 const H = 150;
 const M = { left: 46, right: 10, top: 10, bottom: 30 };
 
-export function CostPlot({ result }: { result: OptimizeResult }) {
+export function CostPlot({ result, metric }: { result: OptimizeResult; metric: MetricWords }) {
   const samples = [...result.samples].sort((a, b) => a.value - b.value);
   const xs = [...samples.map((s) => s.value), result.before.value, result.after.value];
   const x0 = Math.min(...xs);
@@ -35,7 +36,7 @@ export function CostPlot({ result }: { result: OptimizeResult }) {
       className="optimizer-plot"
       viewBox={`0 0 ${W} ${H}`}
       role="img"
-      aria-label={`entry cost against ${axis}: best ${valueText(p, result.after.value)}, window ${valueText(p, from)} to ${valueText(p, to)}`}
+      aria-label={`${metric.label} against ${axis}: best ${valueText(p, result.after.value)}, window ${valueText(p, from)} to ${valueText(p, to)}`}
       data-testid="optimizer-plot"
     >
       <rect
@@ -71,7 +72,7 @@ export function CostPlot({ result }: { result: OptimizeResult }) {
         transform={`translate(11 ${(M.top + H - M.bottom) / 2}) rotate(-90)`}
         textAnchor="middle"
       >
-        C (rad², log)
+        {metric.symbol} (rad², log)
       </text>
       <polyline
         className="optimizer-curve"
@@ -79,7 +80,7 @@ export function CostPlot({ result }: { result: OptimizeResult }) {
       />
       {samples.map((s) => (
         <circle key={s.value} className="optimizer-sample" cx={px(s.value)} cy={py(s.cost)} r={2.5}>
-          <title>{`${valueText(p, s.value)}: C ${s.cost.toFixed(4)} rad²`}</title>
+          <title>{`${valueText(p, s.value)}: ${metric.symbol} ${s.cost.toFixed(4)} rad²`}</title>
         </circle>
       ))}
       <line

@@ -9,19 +9,17 @@
 import { useEffect, useRef, useState } from 'react';
 import type { Parameter } from '../../analysis/optimize';
 import type { OptimizeProgress, PoolResult } from '../../analysis/optimizePool';
-import { DIVING_ACTION_BY_ID } from '../../sports/diving/actions';
+import { actionOf, type SportId } from '../../sports';
 import type { MotionEventData } from '../../worker/protocol';
 import { sameEvents } from '../../state/timelineEdits';
 import { useOffline, useRefiner, useSession } from '../driverContext';
-import { ENTRY_LABELS } from '../../analysis/entryWords';
+import { METRIC_WORDS, type MetricWords } from './metricWords';
 import { CostPlot } from './CostPlot';
 import {
   DEFAULT_SAMPLES,
   MAX_SAMPLES,
   MIN_SAMPLES,
   PARAMETER_NAMES,
-  ENTRY_COST_MEANING,
-  costText,
   defaultRange,
   maxRange,
   valueText,
@@ -47,12 +45,13 @@ type Status =
   | { kind: 'cancelled' }
   | { kind: 'failed'; message: string };
 
-const actionLabel = (e: MotionEventData) => DIVING_ACTION_BY_ID.get(e.action)?.label ?? e.action;
+const actionLabel = (sport: SportId, e: MotionEventData) => actionOf(sport, e.action)?.label ?? e.action;
 
 export function OptimizerPanel() {
   const refiner = useRefiner();
   // the optimizer runs the sport's metric in the session's setting
   const setting = useSession((s) => s.setting);
+  const metric = METRIC_WORDS[setting.sport];
   const { events, selected, resimulating } = useOffline((s) => ({
     events: s.history.present,
     selected: s.selected,
@@ -155,7 +154,7 @@ export function OptimizerPanel() {
         >
           <p className="optimizer-event" aria-live="polite">
             {event && selected !== null
-              ? `event ${selected + 1}: ${actionLabel(event)} at ${valueText('t', event.t)} (x ${event.x.toFixed(2)}, y ${event.y.toFixed(2)})`
+              ? `event ${selected + 1}: ${actionLabel(setting.sport, event)} at ${valueText('t', event.t)} (x ${event.x.toFixed(2)}, y ${event.y.toFixed(2)})`
               : 'no event selected'}
           </p>
           <label>
@@ -199,10 +198,10 @@ export function OptimizerPanel() {
           <label>
             metric
             <select value="entry" disabled={running} onChange={() => undefined}>
-              <option value="entry">{ENTRY_LABELS.cost}</option>
+              <option value="entry">{metric.label}</option>
             </select>
           </label>
-          <p className="optimizer-metric">{ENTRY_COST_MEANING}</p>
+          <p className="optimizer-metric">{metric.meaning}</p>
           <div className="optimizer-actions">
             <button type="submit" className="primary" disabled={running || problem !== null}>
               Run
@@ -223,6 +222,8 @@ export function OptimizerPanel() {
           )}
           {done && (
             <Result
+              sport={setting.sport}
+              metric={metric}
               status={done}
               applied={applied}
               changedSince={changedSince}
@@ -263,12 +264,16 @@ function ProgressBar({ progress }: { progress: OptimizeProgress | null }) {
 }
 
 function Result({
+  sport,
+  metric,
   status,
   applied,
   changedSince,
   busy,
   onApply,
 }: {
+  sport: SportId;
+  metric: MetricWords;
   status: Extract<Status, { kind: 'done' }>;
   applied: boolean;
   changedSince: boolean;
@@ -282,11 +287,11 @@ function Result({
   return (
     <div className="optimizer-result" data-testid="optimizer-result">
       <p>
-        Event {result.index + 1} ({actionLabel(e)}), {PARAMETER_NAMES[p]}: {result.samples.length} samples and
-        the refinement, {result.simulations} simulations in {seconds.toFixed(1)} s on {result.workers}{' '}
-        {result.workers === 1 ? 'worker' : 'workers'}.
+        Event {result.index + 1} ({actionLabel(sport, e)}), {PARAMETER_NAMES[p]}: {result.samples.length}{' '}
+        samples and the refinement, {result.simulations} simulations in {seconds.toFixed(1)} s on{' '}
+        {result.workers} {result.workers === 1 ? 'worker' : 'workers'}.
       </p>
-      <CostPlot result={result} />
+      <CostPlot result={result} metric={metric} />
       <p className="optimizer-window-text" data-testid="optimizer-window-text">
         {windowText(result)}
       </p>
@@ -294,13 +299,13 @@ function Result({
         <div>
           <dt>before</dt>
           <dd data-testid="optimizer-before">
-            {valueText(p, result.before.value)}: C {costText(result.before.cost)}
+            {valueText(p, result.before.value)}: {metric.symbol} {metric.costText(result.before.cost)}
           </dd>
         </div>
         <div>
           <dt>after</dt>
           <dd data-testid="optimizer-after">
-            {valueText(p, result.after.value)}: C {costText(result.after.cost)}
+            {valueText(p, result.after.value)}: {metric.symbol} {metric.costText(result.after.cost)}
           </dd>
         </div>
       </dl>

@@ -1,0 +1,31 @@
+/**
+ * The optimizer's metric in each sport's words (its engine's SportEngine.metric, thesis 4.3.2): its
+ * label, the symbol the panel writes before a cost, what it measures, and a cost in rad² with the
+ * angle it amounts to. The labels repeat the engines' so the main bundle loads no engine;
+ * tests/ui/optimizerText.test.ts checks they agree.
+ */
+import { ENTRY_COST_MEANING, ENTRY_LABELS, costText } from '../../analysis/entryWords';
+import type { SportId } from '../../sports';
+
+export interface MetricWords {
+  readonly label: string;
+  readonly symbol: string;
+  readonly meaning: string;
+  readonly costText: (cost: number) => string;
+}
+
+const DEG = 180 / Math.PI;
+const rad2 = (cost: number) => (cost < 0.1 ? cost.toFixed(4) : cost.toFixed(3));
+
+export const METRIC_WORDS: Readonly<Record<SportId, MetricWords>> = {
+  diving: { label: ENTRY_LABELS.cost, symbol: 'C', meaning: ENTRY_COST_MEANING, costText },
+  aerials: {
+    label: 'landing cost',
+    symbol: 'E²',
+    meaning:
+      "E²: the mean of the squared angle between the skier's long axis and the snow's normal from the first " +
+      'touch of the snow to the end of the landing area, in rad² (lower is a cleaner landing); its square ' +
+      'root is the landing error, in ° RMS.',
+    costText: (cost) => `${rad2(cost)} rad² (${(Math.sqrt(cost) * DEG).toFixed(1)}° RMS landing error)`,
+  },
+};
