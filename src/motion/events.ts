@@ -49,10 +49,15 @@ export function eventsSchemaFor<const Ids extends readonly string[]>(
   sport: string,
   athlete: string,
 ) {
+  // "a diving action", "an aerials action"
+  const article = /^[aeiou]/i.test(sport) ? 'an' : 'a';
   const EventSchema = record(
     {
       t: numberIn(0, MAX_MOTION_SECONDS, 'a number of seconds'),
-      action: v.picklist(actionIds, (issue) => `${describeValue(issue.input)} is not a ${sport} action`),
+      action: v.picklist(
+        actionIds,
+        (issue) => `${describeValue(issue.input)} is not ${article} ${sport} action`,
+      ),
       x: numberIn(0, 1, 'a number'),
       y: numberIn(0, 1, 'a number'),
     },

@@ -487,3 +487,64 @@ describe('serializeMotion', () => {
     );
   });
 });
+
+describe('an aerials document', () => {
+  const JUMP = {
+    version: 3,
+    sport: 'aerials',
+    environment: { kicker: 'small' },
+    meta: {},
+    events: [
+      { t: 0, action: 'start-small', x: 0, y: 0.3 },
+      { t: 5.2, action: 'crouch-arms-up', x: 0, y: 0 },
+      { t: 5.5, action: 'takeoff-forward', x: 0.5, y: 0.9 },
+      { t: 7.8, action: 'landing', x: 0.5, y: 0.6 },
+    ],
+  };
+  const jump = (change: (doc: typeof JUMP) => unknown) => change(structuredClone(JUMP));
+
+  it('reads as itself, and round-trips through its file text', () => {
+    expect(parseMotion(JUMP)).toEqual(JUMP);
+    expect(parseMotionJson(serializeMotion(parseMotion(JUMP)))).toEqual(JUMP);
+  });
+
+  it.each([
+    [
+      'a kicker the site does not have',
+      (d: typeof JUMP) => ({ ...d, environment: { kicker: 'medium' } }),
+      'environment.kicker must be "small" or "big" (got "medium")',
+    ],
+    [
+      "a diver's environment",
+      (d: typeof JUMP) => ({ ...d, environment: { platform: 10 } }),
+      'environment.kicker is missing',
+    ],
+    [
+      "a diver's action",
+      (d: typeof JUMP) => ({ ...d, events: [d.events[0], { ...d.events[1], action: 'tuck-dive' }] }),
+      'events[1].action "tuck-dive" is not an aerials action',
+    ],
+    [
+      'a start for the other kicker',
+      (d: typeof JUMP) => ({ ...d, events: [{ ...d.events[0], action: 'start-big' }, ...d.events.slice(1)] }),
+      'event 1: "start big" is the start for the big kicker, and this jump is on the small kicker',
+    ],
+    [
+      'no start',
+      (d: typeof JUMP) => ({ ...d, events: d.events.slice(1) }),
+      `events[0].action must be "start-big" or "start-small", the skier's start (got "crouch-arms-up")`,
+    ],
+    [
+      'a takeoff straight after the start',
+      (d: typeof JUMP) => ({ ...d, events: [d.events[0], d.events[2]] }),
+      'event 2: "takeoff forward" (takeoff) cannot follow "start small" (in-run)',
+    ],
+    [
+      'a version-2 document naming aerials',
+      (d: typeof JUMP) => ({ ...d, version: 2 }),
+      'sport "aerials" is not supported in a version-2 motion (it is "diving" only; other sports are version 3)',
+    ],
+  ])('refuses %s, saying so', (_what, change, message) => {
+    expect(rejection(jump(change))).toBe(message);
+  });
+});
