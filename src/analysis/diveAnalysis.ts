@@ -36,8 +36,9 @@ export const POSITION_HOLD_TIME = 0.15;
 export const HIP_BENT_ANGLE = 120;
 /** deg: a held knee flexion above this (0 = straight) with bent hips means tuck. */
 export const KNEE_TUCK_FLEXION = 60;
-/** deg: an entry further than this from vertical is flat. */
-export const FLAT_ENTRY_ANGLE = 45;
+// with the entry's measures (cannon-free): the result card's verdict reads it in the main bundle
+import { FLAT_ENTRY_ANGLE } from './entryMeasures';
+export { FLAT_ENTRY_ANGLE };
 /** s: a support contact this close to the end of the recording means the diver never left. */
 export const STILL_ON_PLATFORM_TIME = 0.05;
 /** s: integration step of the entry cost (the simulation's 1 ms event resolution). */

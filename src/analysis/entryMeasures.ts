@@ -14,6 +14,9 @@ import { bodyIndex, statesAt, type BodyStates } from './bodyKinematics';
 import { angleBetween, cross, dot, lerp, norm, sub, type Vec3 } from './vec3';
 import type { Landmarks } from '../sports/sport';
 
+/** deg: an entry further than this from vertical is flat. */
+export const FLAT_ENTRY_ANGLE = 45;
+
 /** s: the sampling step through the water (as the entry cost's, the simulation's 1 ms) */
 export const ENTRY_MEASURE_STEP = 0.001;
 

@@ -6,7 +6,8 @@
  * clean: most of the thesis's own dives enter within a few degrees and then go on to 13-40 deg
  * RMS. The card, the optimizer and the CLI all take the verdict from here (words: entryWords.ts).
  */
-import { FLAT_ENTRY_ANGLE, type Entry } from './diveAnalysis';
+import type { Entry } from './diveAnalysis';
+import { FLAT_ENTRY_ANGLE } from './entryMeasures';
 import type { EntrySense } from './entryMeasures';
 
 /**

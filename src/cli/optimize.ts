@@ -7,6 +7,7 @@
  * samples run on that many worker threads (the same result).
  */
 import { settingOf } from '../sports';
+import { engineOf } from '../sports/engines';
 import { readFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
 import { MotionError, parseMotionJson } from '../motion/document';
@@ -88,7 +89,7 @@ process.stdout.write(
       metric: ENTRY_COST_MEANING,
       before: `${valueText(parameter, r.before.value)}: C ${costText(r.before.cost)}`,
       after: `${valueText(parameter, r.after.value)}: C ${costText(r.after.cost)}`,
-      window: windowText(r),
+      window: windowText(r, engineOf(doc.sport).metric.windowTolerance),
     },
     evaluations: r.evaluations,
     wallSeconds: (performance.now() - start) / 1000,

@@ -2,6 +2,9 @@
 import { describe, expect, it } from 'vitest';
 import { costText, isApplied, windowText } from '../../src/ui/optimizer/optimizerText';
 import { METRIC_WORDS } from '../../src/ui/optimizer/metricWords';
+
+/** rad: the window's tolerance of both sports */
+const FIVE = (5 * Math.PI) / 180;
 import { SPORT_IDS } from '../../src/sports';
 import { engineOf } from '../../src/sports/engines';
 
@@ -12,19 +15,19 @@ const samples = [0.8, 0.815, 0.83, 0.845, 0.86, 0.875, 0.89, 0.905, 0.92].map((v
 
 describe('optimizer text', () => {
   it('states the window with its width in ms and the tolerance', () => {
-    expect(windowText({ parameter: 't', window: { from: 0.83, to: 0.905 }, samples })).toBe(
+    expect(windowText({ parameter: 't', window: { from: 0.83, to: 0.905 }, samples }, FIVE)).toBe(
       'window 0.830–0.905 s: 75 ms within (5°)² of the best cost',
     );
   });
 
   it('says when the window reaches the sampled range’s edge, or is a single sample', () => {
-    expect(windowText({ parameter: 't', window: { from: 0.8, to: 0.845 }, samples })).toMatch(
+    expect(windowText({ parameter: 't', window: { from: 0.8, to: 0.845 }, samples }, FIVE)).toMatch(
       /45 ms .*edge of the sampled range/,
     );
-    expect(windowText({ parameter: 't', window: { from: 0.86, to: 0.86 }, samples })).toBe(
+    expect(windowText({ parameter: 't', window: { from: 0.86, to: 0.86 }, samples }, FIVE)).toBe(
       'window: only the sample at 0.860 s is within (5°)² of the best cost: the timing is narrower than the 15 ms between samples',
     );
-    expect(windowText({ parameter: 'x', window: { from: 0.83, to: 0.89 }, samples })).toBe(
+    expect(windowText({ parameter: 'x', window: { from: 0.83, to: 0.89 }, samples }, FIVE)).toBe(
       'window x 0.830–0.890: 0.060 wide within (5°)² of the best cost',
     );
   });
@@ -52,7 +55,10 @@ describe('the optimizer’s "Applied"', () => {
   });
 
   it("names each sport's metric as its engine does, and a landing cost as the landing error it is", () => {
-    for (const sport of SPORT_IDS) expect(METRIC_WORDS[sport].label).toBe(engineOf(sport).metric.label);
+    for (const sport of SPORT_IDS) {
+      expect(METRIC_WORDS[sport].label).toBe(engineOf(sport).metric.label);
+      expect(METRIC_WORDS[sport].windowTolerance).toBe(engineOf(sport).metric.windowTolerance);
+    }
     expect(METRIC_WORDS.diving.costText(8.229)).toBe(costText(8.229));
     expect(METRIC_WORDS.aerials.costText(((10 * Math.PI) / 180) ** 2)).toBe(
       '0.0305 rad² (10.0° RMS landing error)',

@@ -5,7 +5,7 @@
  * C is drawn on a log scale: a missed timing costs a hundred times a clean one, and on a linear
  * scale the valley around the best, where the window is, would be a flat line.
  */
-import { WINDOW_TOLERANCE, type OptimizeResult } from '../../analysis/optimize';
+import type { OptimizeResult } from '../../analysis/optimize';
 import { PARAMETER_NAMES, valueText } from './optimizerText';
 import type { MetricWords } from './metricWords';
 
@@ -18,7 +18,7 @@ export function CostPlot({ result, metric }: { result: OptimizeResult; metric: M
   const xs = [...samples.map((s) => s.value), result.before.value, result.after.value];
   const x0 = Math.min(...xs);
   const x1 = Math.max(...xs);
-  const limit = result.after.cost + WINDOW_TOLERANCE * WINDOW_TOLERANCE;
+  const limit = result.after.cost + metric.windowTolerance * metric.windowTolerance;
   const costs = [limit, ...samples.map((s) => s.cost), result.before.cost, result.after.cost];
   // a decade at least, bounded below so that a perfect entry (C = 0) stays on the plot
   const yMax = Math.max(...costs);

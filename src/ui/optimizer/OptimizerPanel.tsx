@@ -293,7 +293,7 @@ function Result({
       </p>
       <CostPlot result={result} metric={metric} />
       <p className="optimizer-window-text" data-testid="optimizer-window-text">
-        {windowText(result)}
+        {windowText(result, metric.windowTolerance)}
       </p>
       <dl className="optimizer-costs">
         <div>

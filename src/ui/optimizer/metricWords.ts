@@ -1,8 +1,8 @@
 /**
  * The optimizer's metric in each sport's words (its engine's SportEngine.metric, thesis 4.3.2): its
- * label, the symbol the panel writes before a cost, what it measures, and a cost in rad² with the
- * angle it amounts to. The labels repeat the engines' so the main bundle loads no engine;
- * tests/ui/optimizerText.test.ts checks they agree.
+ * label, the symbol the panel writes before a cost, what it measures, a cost in rad² with the
+ * angle it amounts to, and the timing window's tolerance. The labels and tolerances repeat the
+ * engines' so the main bundle loads no engine; tests/ui/optimizerText.test.ts checks they agree.
  */
 import { ENTRY_COST_MEANING, ENTRY_LABELS, costText } from '../../analysis/entryWords';
 import type { SportId } from '../../sports';
@@ -12,13 +12,24 @@ export interface MetricWords {
   readonly symbol: string;
   readonly meaning: string;
   readonly costText: (cost: number) => string;
+  /** rad: the timing window holds the values whose cost is within its square of the best */
+  readonly windowTolerance: number;
 }
+
+/** rad: 5 deg, the tolerance of both sports' windows (the thesis's) */
+const FIVE_DEGREES = (5 * Math.PI) / 180;
 
 const DEG = 180 / Math.PI;
 const rad2 = (cost: number) => (cost < 0.1 ? cost.toFixed(4) : cost.toFixed(3));
 
 export const METRIC_WORDS: Readonly<Record<SportId, MetricWords>> = {
-  diving: { label: ENTRY_LABELS.cost, symbol: 'C', meaning: ENTRY_COST_MEANING, costText },
+  diving: {
+    label: ENTRY_LABELS.cost,
+    symbol: 'C',
+    meaning: ENTRY_COST_MEANING,
+    costText,
+    windowTolerance: FIVE_DEGREES,
+  },
   aerials: {
     label: 'landing cost',
     symbol: 'E²',
@@ -27,5 +38,6 @@ export const METRIC_WORDS: Readonly<Record<SportId, MetricWords>> = {
       'touch of the snow to the end of the landing area, in rad² (lower is a cleaner landing); its square ' +
       'root is the landing error, in ° RMS.',
     costText: (cost) => `${rad2(cost)} rad² (${(Math.sqrt(cost) * DEG).toFixed(1)}° RMS landing error)`,
+    windowTolerance: FIVE_DEGREES,
   },
 };

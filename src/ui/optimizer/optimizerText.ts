@@ -3,7 +3,7 @@
  * rad² with the angle through the water it amounts to (the words the result card and the CLI use,
  * src/analysis/entryWords.ts), and the timing window (how forgiving the timing is) in a sentence.
  */
-import { WINDOW_TOLERANCE, type OptimizeResult, type Parameter } from '../../analysis/optimize';
+import type { OptimizeResult, Parameter } from '../../analysis/optimize';
 import { sameEvents } from '../../state/timelineEdits';
 import type { MotionEventData } from '../../worker/protocol';
 
@@ -29,11 +29,19 @@ const DEG = 180 / Math.PI;
 export const valueText = (p: Parameter, v: number): string =>
   p === 't' ? `${v.toFixed(3)} s` : `${p} ${v.toFixed(3)}`;
 
-/** The tolerance of the window in words: the cost within (5°)² of the best. */
-export const TOLERANCE_WORDS = `within (${Math.round(WINDOW_TOLERANCE * DEG)}°)² of the best cost`;
+/** The tolerance of the window (rad) in words: the cost within (5°)² of the best. */
+export const toleranceWords = (tolerance: number): string =>
+  `within (${Math.round(tolerance * DEG)}°)² of the best cost`;
 
-/** The timing window as a sentence, e.g. "window 0.832–0.901 s: 69 ms within (5°)² of the best cost". */
-export function windowText(r: Pick<OptimizeResult, 'parameter' | 'window' | 'samples'>): string {
+/**
+ * The timing window as a sentence, e.g. "window 0.832–0.901 s: 69 ms within (5°)² of the best
+ * cost"; `tolerance` (rad) is the metric's (SportMetric.windowTolerance).
+ */
+export function windowText(
+  r: Pick<OptimizeResult, 'parameter' | 'window' | 'samples'>,
+  tolerance: number,
+): string {
+  const TOLERANCE_WORDS = toleranceWords(tolerance);
   const { from, to } = r.window;
   const values = r.samples.map((s) => s.value);
   const lo = Math.min(...values);
