@@ -2,7 +2,7 @@
  * Freestyle aerial skiing's engine on the seam (src/sports/engine.ts): the skier of tables A.3/A.4
  * on the site's lane of the environment's kicker (./simulation.ts), run event by event as diving's
  * runner does, judged by ./analysis.ts, with the thesis's landing cost (4.3.2) as the optimizer's
- * metric. Not registered in ENGINES yet: the app's sport chooser comes with that.
+ * metric. Registered in ENGINES (src/sports/engines.ts).
  */
 import { recordingHash } from '../../sim/recordingHash';
 import { runEventsUntil, stepOf } from '../runEvents';
