@@ -2,8 +2,8 @@
  * Freestyle aerial skiing as a sport of the seam (src/sports/sport.ts): the small and big kickers
  * of Table 5.1, the fourteen actions of table B.2 in palette order with the stage rule of thesis
  * 5.4, the skier's landmark links, the words of the HUD, the cameras and the gallery of the
- * thesis's twelve jumps (none authored yet). Data and pure rules only (no cannon-es): the physics
- * is ./engine.ts. Not registered in SPORTS yet: the app's sport chooser comes with that.
+ * thesis's twelve jumps (those authored so far). Data and pure rules only (no cannon-es): the
+ * physics is ./engine.ts.
  */
 import * as v from 'valibot';
 import { got, record } from '../../motion/schema';
@@ -32,6 +32,17 @@ export const THESIS_JUMPS: readonly string[] = [
   'fTT',
   'fTTT',
 ];
+
+/**
+ * The gallery's jumps authored so far, each a file <code, lower case>.json in public/motions/aerials
+ * (found by a search over the times and parameters of the app's actions, scratch/aerAuthor2.ts):
+ * recognized as its code and landed (tests/sports/aerials/gallery.test.ts).
+ */
+export const AERIALS_GALLERY_SLOTS: readonly {
+  readonly file: string;
+  readonly code: string;
+  readonly bad: null;
+}[] = ['bL', 'fT', 'fPP'].map((code) => ({ file: `${code.toLowerCase()}.json`, code, bad: null }));
 
 export const AERIALS_ENVIRONMENT_SCHEMA = record(
   {
@@ -71,8 +82,8 @@ export const AERIALS: SportDefinition<AerialsEnvironment, AerialsActionId> = {
   gallery: {
     dir: 'public/motions/aerials',
     manifest: 'gallery.json',
-    slots: [],
-    // none of the thesis's jumps is authored yet: each leaves the list as its motion makes its code
-    pending: THESIS_JUMPS,
+    slots: AERIALS_GALLERY_SLOTS,
+    // the jumps not authored yet: each leaves the list as its motion makes its code and lands
+    pending: THESIS_JUMPS.filter((code) => !AERIALS_GALLERY_SLOTS.some((s) => s.code === code)),
   },
 };

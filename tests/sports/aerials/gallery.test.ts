@@ -1,0 +1,35 @@
+/**
+ * The aerials gallery's jumps (src/sports/aerials/index.ts AERIALS_GALLERY_SLOTS): each motion file
+ * read as a user's file is, simulated through the engine, recognized as its code and landed (only
+ * the skis on the snow from the first touch to the end of the landing area, upright at the end),
+ * with its landing error measured.
+ */
+import { describe, expect, it } from 'vitest';
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { parseMotionJson } from '../../../src/motion/document';
+import { AERIALS, AERIALS_GALLERY_SLOTS, THESIS_JUMPS } from '../../../src/sports/aerials';
+import { AERIALS_ENGINE } from '../../../src/sports/aerials/engine';
+import type { AerialsEnvironment } from '../../../src/sports/aerials';
+
+/** measured landing error (deg RMS, the thesis's metric) of each, as authored */
+const LANDING_ERROR: Readonly<Record<string, number>> = { bL: 32.8, fT: 19.3, fPP: 50.3 };
+
+describe('the aerials gallery', () => {
+  it.each(AERIALS_GALLERY_SLOTS)('$file is a $code that lands', (slot) => {
+    const doc = parseMotionJson(readFileSync(join(AERIALS.gallery.dir, slot.file), 'utf8'));
+    expect(doc.sport).toBe('aerials');
+    const environment = doc.environment as AerialsEnvironment;
+    const run = AERIALS_ENGINE.simulate(environment, doc.events);
+    const report = AERIALS_ENGINE.report(run.simulation.recording, environment, 0, 0);
+    expect(report.code).toBe(slot.code);
+    expect(report.landed, report.problem ?? '').toBe(true);
+    expect(report.landingErrorDeg!).toBeCloseTo(LANDING_ERROR[slot.code], 1);
+  });
+
+  it('lists every thesis jump either as a slot or as pending, never both', () => {
+    const slotted = AERIALS_GALLERY_SLOTS.map((s) => s.code);
+    for (const code of THESIS_JUMPS)
+      expect(slotted.includes(code) !== AERIALS.gallery.pending.includes(code), code).toBe(true);
+  });
+});
