@@ -1,6 +1,7 @@
 /**
  * npm run bench: simulation speed, as simulated seconds per wall-clock second, of the diver with its
- * controllers and the recording: standing for 10 s, a 105B from 5 m and a 107C from 10 m. Each is
+ * controllers and the recording: standing for 10 s, a 105B from 5 m and a 107C from 10 m; and of
+ * the skier: the gallery's bL and fPP, each a whole jump from the start gate to the out-run. Each is
  * warmed up (V8 needs a few simulated seconds to optimise), then run several times; the median is
  * printed beside the thesis's figure (ODE on a 2004 Pentium 4). Then the wall time of a 21-sample
  * timing optimization of a 5 m dive's last event (101A and 105B), on one thread and on a pool of
@@ -11,7 +12,8 @@
  */
 import { settingOf } from '../sports';
 import { readFileSync } from 'node:fs';
-import { MOTION_VERSION, motionOfSport, parseMotionJson } from '../motion/document';
+import { MOTION_VERSION, motionOfSport, parseMotionJson, type MotionDocument } from '../motion/document';
+import { simulateMotion } from '../analysis/motionRun';
 import type { DivingMotion } from '../sports/diving';
 import { simulateDive } from '../sports/diving/simulateDive';
 import { diveInput } from '../analysis/report';
@@ -24,6 +26,7 @@ import { availableParallelism, loadavg } from 'node:os';
 const RUNS = 5;
 /** simulated s per wall s, thesis 5.1 */
 const THESIS_DIVING = 3.7;
+const THESIS_SKIING = 1.68;
 
 interface Case {
   name: string;
@@ -76,6 +79,31 @@ for (const c of CASES) {
   );
 }
 
+// The skier: whole jumps through the aerials engine, as the app simulates a document.
+const jump = (file: string) => parseMotionJson(readFileSync(`public/motions/aerials/${file}`, 'utf8'));
+const JUMPS = [
+  { name: 'bL, small kicker', doc: jump('bl.json') },
+  { name: 'fPP, big kicker', doc: jump('fpp.json') },
+];
+const timeJump = (doc: MotionDocument) => {
+  const start = performance.now();
+  const { run } = simulateMotion(doc);
+  return { simulated: run.simulation.time, wall: (performance.now() - start) / 1000 };
+};
+let jumpsSimulated = 0;
+let jumpsWall = 0;
+for (const c of JUMPS) {
+  timeJump(c.doc); // warm-up
+  const runs = Array.from({ length: RUNS }, () => timeJump(c.doc));
+  const wall = median(runs.map((r) => r.wall));
+  jumpsSimulated += runs[0].simulated;
+  jumpsWall += wall;
+  results[c.name] = Number((runs[0].simulated / wall).toFixed(2));
+  console.log(
+    `| ${c.name} | ${runs[0].simulated.toFixed(3)} | ${wall.toFixed(3)} | ${(runs[0].simulated / wall).toFixed(1)} | ${THESIS_SKIING} |`,
+  );
+}
+
 // The thesis's timing optimization: 21 samples of a 5 m dive's last event, first on one thread,
 // then on the worker_threads pool. The app's pool has every core but one (the page keeps one);
 // on a 2-core machine that is a single worker, no faster than one thread, so the bench uses one
@@ -87,8 +115,15 @@ const optimizeCases = ['101a.json', '105b.json'].map((file) => {
   return { file, setting: settingOf(doc), events: doc.events, last: doc.events.length - 1 };
 });
 
+const landing = jump('bl.json');
+const landingCase = {
+  file: 'aerials bl.json',
+  setting: settingOf(landing),
+  events: landing.events,
+  last: landing.events.length - 1,
+};
 const oneThread: Record<string, number> = {};
-for (const c of optimizeCases) {
+for (const c of [...optimizeCases, landingCase]) {
   optimizeEvent(c.setting, c.events, c.last, 't', { samples: 21 }); // warm-up
   oneThread[c.file] = median(
     Array.from({ length: 3 }, () => {
@@ -135,12 +170,15 @@ for (const c of optimizeCases) {
 const GOAL = 1.5;
 const load = loadavg()[0];
 console.log(
-  `\n21-sample timing optimization of a 5 m dive's last event (median wall s; goal ${GOAL} s; 1-min load ${load.toFixed(1)} on ${workers} cores):`,
+  `\n21-sample timing optimization of a 5 m dive's and a jump's last event (median wall s; goal ${GOAL} s; 1-min load ${load.toFixed(1)} on ${workers} cores):`,
 );
 console.log(
   `| dive | one thread | pool of ${workers} worker threads (warm) | goal | the pool on ${workers} dedicated cores (CPU-time replay) | goal |`,
 );
 console.log(`|---|---|---|---|---|---|`);
+console.log(
+  `| aerials bL (landing cost) | ${oneThread[landingCase.file].toFixed(2)} | | ${oneThread[landingCase.file] <= GOAL ? 'met' : 'not met'} (one thread) | | |`,
+);
 for (const c of optimizeCases)
   console.log(
     `| ${c.file} | ${oneThread[c.file].toFixed(2)} | ${onPool[c.file].toFixed(2)} (${simulations[c.file]} simulations) | ${onPool[c.file] <= GOAL ? 'met' : 'not met'} | ${replayed[c.file].toFixed(2)} | ${replayed[c.file] <= GOAL ? 'met' : 'not met'} |`,
@@ -153,6 +191,7 @@ const worstReplayed = Math.max(...optimizeCases.map((c) => replayed[c.file]));
 console.log(
   JSON.stringify({
     diving: Number((totalSimulated / totalWall).toFixed(2)),
+    aerials: Number((jumpsSimulated / jumpsWall).toFixed(2)),
     ...results,
     'optimize 21 samples (s, one thread)': Number(oneThread['101a.json'].toFixed(3)),
     [`optimize 21 samples (s, ${workers} workers)`]: Number(onPool['101a.json'].toFixed(3)),
@@ -162,6 +201,7 @@ console.log(
     [`optimize 105B 21 samples (s, ${workers} dedicated cores, replay)`]: Number(
       replayed['105b.json'].toFixed(3),
     ),
+    'optimize aerials bL 21 samples (s, one thread)': Number(oneThread[landingCase.file].toFixed(3)),
     'optimize goal met (wall, this load)': worst <= GOAL,
     'optimize goal met (dedicated cores)': worstReplayed <= GOAL,
     load: Number(load.toFixed(2)),
