@@ -1,8 +1,7 @@
 /**
- * The drawn aerial site agrees with the physics: the view's profile (src/view/venues/aerialsSite.ts)
- * is the site's chain piece by piece for both kickers, with its places where buildSite has them; the
- * drawn kicker's face is the ridden one; the impact surface is the snow; the cameras stay above the
- * snow and keep the skier in front of them.
+ * The drawn aerial site agrees with the physics: the view draws the physics' own profile
+ * (src/view/venues/aerialsSite.ts), the drawn kicker's face is the ridden one, the impact surface is
+ * the snow, and the cameras stay above the snow and keep the skier in front of them.
  */
 import { describe, expect, it } from 'vitest';
 import { Box3, Mesh, PerspectiveCamera, Vector3 } from 'three';
@@ -15,30 +14,9 @@ import { CAMERA_FOV } from '../../src/view/cameraFraming';
 
 describe('the aerial venue', () => {
   for (const kicker of KICKER_SIZES) {
-    it(`draws the ${kicker} kicker's lane on the physics' profile`, () => {
+    it(`lands the ${kicker} kicker's impacts on the snow the skis ride`, () => {
       const physics = buildSite(kicker);
       const view = siteProfile(kicker);
-      expect(view.chain.pieces.map((p) => p.name)).toEqual(physics.chain.pieces.map((p) => p.name));
-      view.chain.pieces.forEach((p, i) => {
-        const q = physics.chain.pieces[i];
-        expect(p.material, p.name).toBe(q.material);
-        expect(p.curvature, p.name).toBeCloseTo(q.curvature, 12);
-        for (const k of [0, 1]) {
-          expect(p.start[k], p.name).toBeCloseTo(q.start[k], 9);
-          expect(p.end[k], p.name).toBeCloseTo(q.end[k], 9);
-        }
-      });
-      for (const [mine, theirs] of [
-        [view.lip, physics.lip],
-        [view.knoll, physics.knoll],
-        [view.landingStart, physics.landingStart],
-        [view.landingEnd, physics.landingEnd],
-      ] as const) {
-        expect(mine.z).toBeCloseTo(theirs.z, 9);
-        expect(mine.y).toBeCloseTo(theirs.y, 9);
-      }
-      expect(view.startAt(43).z).toBeCloseTo(physics.startPoint(43).z, 9);
-      expect(view.startAt(43).y).toBeCloseTo(physics.startPoint(43).y, 9);
       // the impact surface is the snow the skis land on
       const surface = AERIALS_VENUE.impactSurface({ kicker });
       for (const z of [view.knoll.z, 5, 15, view.landingEnd.z])

@@ -57,7 +57,7 @@ function samples(profile: SiteProfile): number[] {
 function groundAt(profile: SiteProfile, z: number): number {
   const { chain } = profile;
   const piece = chain.pieces[chain.pieceAt(z)];
-  return KICKER_PIECES.includes(piece.name) ? profile.table.y : chain.heightAt(z);
+  return KICKER_PIECES.includes(piece.name) ? profile.tableHeight : chain.heightAt(z);
 }
 
 /** A strip across x from -half to +half over the profile, coloured by the snow of each piece. */
@@ -96,10 +96,10 @@ function kickerRamp(profile: SiteProfile, x: number, material: Material): Mesh {
   const z0 = chain.pieces[first].start[0];
   const z1 = chain.pieces[last].end[0];
   const shape = new Shape();
-  shape.moveTo(z0, profile.table.y);
+  shape.moveTo(z0, profile.tableHeight);
   for (let z = z0; z < z1; z += SAMPLE_STEP / 2) shape.lineTo(z, chain.heightAt(z));
   shape.lineTo(profile.lip.z, profile.lip.y);
-  shape.lineTo(z1, profile.table.y);
+  shape.lineTo(z1, profile.tableHeight);
   shape.closePath();
   const geometry = new ExtrudeGeometry(shape, { depth: KICKER_WIDTH, bevelEnabled: false, curveSegments: 1 });
   // the shape's x is world z and its y world y; it is extruded along its z, which becomes world -x
@@ -253,7 +253,7 @@ export const AERIALS_VENUE: SportVenue<AerialsEnvironment> = {
     },
     // the skier waits at the lowest start until the first pose comes
     standingCentre: ({ kicker }) => {
-      const at = siteProfile(kicker).startAt(LOWEST_START_M);
+      const at = siteProfile(kicker).startPoint(LOWEST_START_M);
       return [0, at.y + 0.9, at.z];
     },
     // the shadows are cast round the kicker and the knoll, where the jump is watched

@@ -67,8 +67,8 @@ describe('the aerials definition', () => {
     expect(AERIALS.environment.choices.map((c) => c.label)).toEqual(['small kicker', 'big kicker']);
     expect(AERIALS.environment.label({ kicker: 'big' })).toBe('big kicker');
     expect(AERIALS.words.athlete).toBe('skier');
-    expect(AERIALS.gallery.slots).toEqual([]);
-    expect(AERIALS.gallery.pending).toHaveLength(12);
+    // the twelve thesis jumps: those authored are slots (gallery.test.ts), the rest pending
+    expect(AERIALS.gallery.slots.length + AERIALS.gallery.pending.length).toBe(12);
   });
 
   it('gives every action a target pose at the corners of its pad', () => {
