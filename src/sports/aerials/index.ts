@@ -35,7 +35,7 @@ export const THESIS_JUMPS: readonly string[] = [
 
 /**
  * The gallery's jumps authored so far, each a file <code, lower case>.json in public/motions/aerials
- * (found by a search over the times and parameters of the app's actions, scratch/aerAuthor2.ts):
+ * (found by a search over the times and parameters of the app's actions, npm run author-jump):
  * recognized as its code and landed (tests/sports/aerials/gallery.test.ts).
  */
 export const AERIALS_GALLERY_SLOTS: readonly {
