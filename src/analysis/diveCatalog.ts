@@ -64,3 +64,20 @@ export function degreeOfDifficulty(code: string, platformHeight: number): number
   const column = DD_COLUMNS.find(([height]) => Math.abs(height - platformHeight) < 1e-6)?.[1];
   return column === undefined ? null : (DIVES.get(code)?.[column] ?? null);
 }
+
+const DIGITS: Readonly<Record<string, number>> = { X: 10 };
+const countOf = (c: string): number => DIGITS[c] ?? Number(c);
+
+/** "105B" -> its dive number; the inverse of diveCode, checked by the round trip. */
+export function parseDiveCode(code: string): DiveNumber {
+  const twisting = code.length === 5 && code[0] === '5';
+  const [direction, somersaults, twists] = twisting ? [code[1], code[2], code[3]] : [code[0], code[2], '0'];
+  const dive = {
+    direction: countOf(direction),
+    halfSomersaults: countOf(somersaults),
+    halfTwists: countOf(twists),
+    position: code[code.length - 1],
+  } as DiveNumber;
+  if (diveCode(dive) !== code) throw new Error(`"${code}" is not a dive number`);
+  return dive;
+}

@@ -1,25 +1,28 @@
 /**
- * npm run gallery: simulates every gallery dive that has its motion file (the thesis's 28 platform
- * dives, then its deliberately bad entry) and writes public/motions/diving/gallery.json, which the
- * app's gallery panel lists. The slots whose file is not there yet are named on stderr.
+ * npm run gallery: simulates every registered sport's gallery motions that have their motion file
+ * and writes each sport's manifest into its gallery dir (public/motions/diving/gallery.json,
+ * public/motions/aerials/gallery.json), which the app's gallery panel lists for the sport on
+ * screen. The slots whose file is not there yet, and each sport's pending codes, are named on stderr.
  */
 import { writeFileSync } from 'node:fs';
-import { buildGallery, MANIFEST_FILE, manifestText } from './galleryBuild';
+import { SPORT_IDS, sportOf } from '../sports';
+import { galleryBuildOf } from './galleries';
+import { buildGallery, manifestFile, manifestText } from './galleryBuild';
 
-const start = performance.now();
-const { manifest, missing } = buildGallery();
-writeFileSync(MANIFEST_FILE, manifestText(manifest));
-for (const dive of manifest.dives) {
-  const angle = dive.entryAngle === null ? 'no entry' : `entry ${dive.entryAngle} deg`;
-  const mark = dive.bad
-    ? ` (bad ${dive.bad}: ${dive.bad === 'entry' ? dive.verdict : dive.takeoff})`
-    : dive.recognized === dive.code
-      ? ''
-      : ' (NOT RECOGNIZED)';
-  process.stdout.write(
-    `${dive.file}: ${dive.code} recognized as ${dive.recognized ?? 'nothing'}, ${angle}${mark}\n`,
-  );
+for (const sport of SPORT_IDS) {
+  const start = performance.now();
+  const { manifest, missing } = buildGallery(sport, galleryBuildOf(sport));
+  const file = manifestFile(sport);
+  writeFileSync(file, manifestText(sport, manifest));
+  for (const e of manifest.entries) {
+    const mark = e.bad ? ` (bad ${e.bad})` : e.recognized === e.code ? '' : ' (NOT RECOGNIZED)';
+    process.stdout.write(`${sport} ${e.file}: ${e.code} recognized as ${e.recognized ?? 'nothing'}${mark}\n`);
+  }
+  const seconds = ((performance.now() - start) / 1000).toFixed(1);
+  const words = sportOf(sport).words.motion;
+  process.stdout.write(`${file}: ${manifest.entries.length} ${words}s in ${seconds} s\n`);
+  if (missing.length > 0) process.stderr.write(`${sport} gallery: no motion file yet for ${missing.join(', ')}\n`);
+  const unauthored = sportOf(sport).gallery.pending.filter((code) => !manifest.entries.some((e) => e.code === code));
+  if (unauthored.length > 0)
+    process.stderr.write(`${sport} gallery: not authored yet: ${unauthored.join(', ')}\n`);
 }
-const seconds = ((performance.now() - start) / 1000).toFixed(1);
-process.stdout.write(`${MANIFEST_FILE}: ${manifest.dives.length} dives in ${seconds} s\n`);
-if (missing.length > 0) process.stderr.write(`gallery: no motion file yet for ${missing.join(', ')}\n`);

@@ -1,0 +1,17 @@
+/**
+ * Each registered sport's gallery build, by the document's `sport` (as src/sports/engines.ts keys
+ * the engines): `npm run gallery` and the gallery tests build every sport's manifest through this.
+ */
+import type { SportId } from '../../sports';
+import type { SportGalleryBuild } from '../galleryBuild';
+import { AERIALS_GALLERY_BUILD } from './aerials';
+import { DIVING_GALLERY_BUILD } from './diving';
+
+export const GALLERY_BUILDS: { readonly [S in SportId]: SportGalleryBuild<S> } = {
+  diving: DIVING_GALLERY_BUILD as unknown as SportGalleryBuild<'diving'>,
+  aerials: AERIALS_GALLERY_BUILD as unknown as SportGalleryBuild<'aerials'>,
+};
+
+/** A sport's gallery build, with its types widened to the seam's (for code that serves every sport). */
+export const galleryBuildOf = (sport: SportId): SportGalleryBuild =>
+  GALLERY_BUILDS[sport] as unknown as SportGalleryBuild;
