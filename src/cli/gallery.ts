@@ -21,8 +21,11 @@ for (const sport of SPORT_IDS) {
   const seconds = ((performance.now() - start) / 1000).toFixed(1);
   const words = sportOf(sport).words.motion;
   process.stdout.write(`${file}: ${manifest.entries.length} ${words}s in ${seconds} s\n`);
-  if (missing.length > 0) process.stderr.write(`${sport} gallery: no motion file yet for ${missing.join(', ')}\n`);
-  const unauthored = sportOf(sport).gallery.pending.filter((code) => !manifest.entries.some((e) => e.code === code));
+  if (missing.length > 0)
+    process.stderr.write(`${sport} gallery: no motion file yet for ${missing.join(', ')}\n`);
+  const unauthored = sportOf(sport).gallery.pending.filter(
+    (code) => !manifest.entries.some((e) => e.code === code),
+  );
   if (unauthored.length > 0)
     process.stderr.write(`${sport} gallery: not authored yet: ${unauthored.join(', ')}\n`);
 }

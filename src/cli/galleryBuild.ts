@@ -49,7 +49,10 @@ export interface FigureSpec {
 }
 
 /** What a sport brings to its gallery's build: its words for the manifest, its figure, its fields. */
-export interface SportGalleryBuild<S extends SportId = SportId, E extends GalleryEntryBase = GalleryEntryBase> {
+export interface SportGalleryBuild<
+  S extends SportId = SportId,
+  E extends GalleryEntryBase = GalleryEntryBase,
+> {
   readonly about: string;
   readonly figure: FigureSpec;
   /** the entry's fields but file, demo and poses, in the order the manifest writes them */

@@ -1,15 +1,17 @@
 /**
  * What the page's address asks for: a motion in the hash (a share link, "#m2.…"), a shipped demo
- * (?demo=NAME, public/motions/diving/NAME.json), and the classroom options: ?autoplay=0 (a link or
+ * (?demo=NAME, a file of the first sport's gallery, public/motions/diving/NAME.json; ?demo=SPORT/NAME
+ * for another sport's, public/motions/aerials/bl.json for ?demo=aerials/bl), and the classroom options: ?autoplay=0 (a link or
  * demo opens paused; by default it plays), ?speed=0.5 (one of the playback speeds), ?minimal=1 (the
  * view and the recording's controls only) and ?present=1 (presentation mode, for a projector).
  */
 import { SPEEDS, type Speed } from '../state/sessionStore';
+import { INITIAL_SETTING, isSportId, sportOf, type SportId } from '../sports';
 
 export interface AddressOptions {
   /** the hash without '#', when it holds anything */
   readonly link: string | null;
-  /** a demo's name, letters, digits and dashes only */
+  /** a demo's name, letters, digits and dashes only, after its sport and a slash if it is not the first sport's */
   readonly demo: string | null;
   /** a link or demo plays at once unless ?autoplay=0 */
   readonly autoplay: boolean;
@@ -27,7 +29,7 @@ export function addressOptions(search: string, hash: string): AddressOptions {
   const link = hash.startsWith('#') ? hash.slice(1) : hash;
   return {
     link: link.length > 0 ? link : null,
-    demo: demo !== null && /^[a-z0-9-]{1,40}$/i.test(demo) ? demo : null,
+    demo: demo !== null && demoFile(demo) !== null ? demo : null,
     autoplay: q.get('autoplay') === null || on(q.get('autoplay')),
     speed: (SPEEDS as readonly number[]).includes(speed) ? (speed as Speed) : null,
     minimal: on(q.get('minimal')),
@@ -35,5 +37,23 @@ export function addressOptions(search: string, hash: string): AddressOptions {
   };
 }
 
+/**
+ * A demo's sport and file name, or null for a name that is none: the first sport's demos have no
+ * sport in their name, so every link made before there were two sports still opens.
+ */
+export function demoFile(demo: string): { sport: SportId; name: string } | null {
+  const match = /^(?:([a-z]+)\/)?([a-z0-9-]{1,40})$/i.exec(demo);
+  if (!match) return null;
+  const [, sport = INITIAL_SETTING.sport, name] = match;
+  return isSportId(sport) ? { sport, name } : null;
+}
+
+/** A sport's gallery folder as the app serves it (the folder is under public/). */
+export const galleryPath = (sport: SportId): string => sportOf(sport).gallery.dir.replace(/^public\//, '');
+
 /** The address of a shipped demo motion's file, under the app's base. */
-export const demoUrl = (base: string, name: string): string => `${base}motions/diving/${name}.json`;
+export function demoUrl(base: string, demo: string): string {
+  const file = demoFile(demo);
+  if (!file) throw new Error(`"${demo}" is not a demo's name`);
+  return `${base}${galleryPath(file.sport)}/${file.name}.json`;
+}

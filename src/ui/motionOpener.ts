@@ -94,7 +94,7 @@ export class MotionOpener {
     return this.openFound(linkMotion(link));
   }
 
-  /** A shipped demo, public/motions/diving/NAME.json. */
+  /** A shipped demo: a file of its sport's gallery (?demo=101b, ?demo=aerials/bl). */
   async openDemo(name: string): Promise<boolean> {
     return this.openFound(await demoMotion(name));
   }

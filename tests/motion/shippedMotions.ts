@@ -1,6 +1,10 @@
 /** The motion files shipped for demo links and the gallery: every JSON file there but the gallery's manifest. */
 import { readdirSync } from 'node:fs';
-import { MANIFEST_FILE, GALLERY_DIR } from '../../src/cli/galleryBuild';
+import { manifestFile } from '../../src/cli/galleryBuild';
+import { sportOf } from '../../src/sports';
+
+const GALLERY_DIR = sportOf('diving').gallery.dir;
+const MANIFEST_FILE = manifestFile('diving');
 
 export const SHIPPED_MOTION_DIR = GALLERY_DIR;
 export const shippedMotionFiles = (): string[] =>

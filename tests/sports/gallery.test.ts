@@ -10,18 +10,18 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import {
   buildGallery,
-  GALLERY_SLOTS,
-  MANIFEST_FILE,
-  parseDiveCode,
+  manifestFile,
+  manifestText,
   POSES_PER_STRIP,
-  THESIS_DIVES,
   type BuiltGallery,
 } from '../../src/cli/galleryBuild';
-import { diveCode } from '../../src/analysis/diveCatalog';
+import { galleryBuildOf } from '../../src/cli/galleries';
+import { diveCode, parseDiveCode } from '../../src/analysis/diveCatalog';
 import { CLEAN_CONTACT_ANGLE } from '../../src/analysis/entryVerdict';
 import { readManifest, type GalleryManifest } from '../../src/ui/gallery/galleryManifest';
+import { DIVING_GALLERY_VIEW, type DivingGalleryEntry } from '../../src/ui/gallery/sports/diving';
 import { MAX_ENTRY_ANGLE, MAX_ENTRY_RMS, MIN_RISE } from '../../src/analysis/galleryTargets';
-import { DIVING } from '../../src/sports/diving';
+import { DIVING, DIVING_GALLERY_SLOTS as GALLERY_SLOTS, THESIS_DIVES } from '../../src/sports/diving';
 
 /**
  * Gallery dives that meet the gallery's targets (src/analysis/galleryTargets.ts: a takeoff from
@@ -53,16 +53,25 @@ const NOT_YET_MET: readonly string[] = THESIS_DIVES.filter((code) => !MET.includ
  */
 const NOT_YET_RECOGNIZED: readonly string[] = DIVING.gallery.pending;
 
-const committed: GalleryManifest = readManifest(JSON.parse(readFileSync(MANIFEST_FILE, 'utf8')));
+const MANIFEST_FILE = manifestFile('diving');
+const committedText = readFileSync(MANIFEST_FILE, 'utf8');
+const committed = readManifest<DivingGalleryEntry>(
+  JSON.parse(committedText),
+  'diving',
+  DIVING_GALLERY_VIEW.check,
+);
 let rebuilt: BuiltGallery;
+/** the rebuilt manifest's dives, in diving's own fields */
+let dives: readonly DivingGalleryEntry[];
 let seconds = 0;
 
 beforeAll(() => {
   // every file simulated once (about 30 dives of 2-3 simulated seconds); the checks below share it
   const start = performance.now();
-  rebuilt = buildGallery();
+  rebuilt = buildGallery('diving', galleryBuildOf('diving'));
+  dives = rebuilt.manifest.entries as readonly DivingGalleryEntry[];
   seconds = (performance.now() - start) / 1000;
-  console.log(`gallery: ${rebuilt.manifest.dives.length} dives simulated in ${seconds.toFixed(1)} s`);
+  console.log(`gallery: ${dives.length} dives simulated in ${seconds.toFixed(1)} s`);
 }, 600_000);
 
 describe('the gallery', () => {
@@ -77,7 +86,7 @@ describe('the gallery', () => {
   });
 
   it('every dive in it is recognized as its own number, but those listed as not yet', () => {
-    const good = rebuilt.manifest.dives.filter((d) => !d.bad);
+    const good = dives.filter((d) => !d.bad);
     expect(good.length).toBeGreaterThan(0);
     for (const dive of good) {
       const what = `${dive.file}: ${dive.code} recognized as ${dive.recognized}, entry ${dive.entryAngle} deg`;
@@ -90,7 +99,7 @@ describe('the gallery', () => {
   });
 
   it("every dive meets the gallery's targets, except those listed as not yet re-authored", () => {
-    for (const dive of rebuilt.manifest.dives.filter((d) => !d.bad)) {
+    for (const dive of dives.filter((d) => !d.bad)) {
       const what = `${dive.file}: ${dive.takeoff ?? 'from the feet'}, rise ${dive.rise} m, entry ${dive.entryAngle}° and ${dive.entryRms}° RMS`;
       const met =
         dive.valid &&
@@ -106,7 +115,7 @@ describe('the gallery', () => {
   });
 
   it('the bad entry is marked, and the analysis calls its entry bad', () => {
-    const bad = rebuilt.manifest.dives.filter((d) => d.bad === 'entry');
+    const bad = dives.filter((d) => d.bad === 'entry');
     expect(bad.map((d) => d.file)).toEqual(['403b-bad-entry.json']);
     for (const dive of bad) {
       // not a clean entry: the result card's verdict names what went wrong
@@ -116,7 +125,7 @@ describe('the gallery', () => {
   });
 
   it('the bad takeoff is marked, and the analysis says it was no real takeoff', () => {
-    const bad = rebuilt.manifest.dives.filter((d) => d.bad === 'takeoff');
+    const bad = dives.filter((d) => d.bad === 'takeoff');
     expect(bad.map((d) => [d.file, d.recognized])).toEqual([['201a-bad-takeoff.json', '201A']]);
     for (const dive of bad) {
       expect(dive.valid).toBe(false);
@@ -125,13 +134,17 @@ describe('the gallery', () => {
   });
 
   it('gallery.json is up to date: npm run gallery writes the same entries and trajectory hashes', () => {
-    const hashes = (m: GalleryManifest) => m.dives.map((d) => [d.file, d.trajectoryHash]);
+    const hashes = (m: GalleryManifest) => m.entries.map((d) => [d.file, d.trajectoryHash]);
     expect(hashes(committed)).toEqual(hashes(rebuilt.manifest));
     expect(committed).toEqual(rebuilt.manifest);
+    // byte for byte, its list still named "dives": the file reads as it did before there were two sports
+    expect(manifestText('diving', rebuilt.manifest)).toBe(committedText);
+    expect(Object.keys(JSON.parse(committedText))).toEqual(['version', 'about', 'figure', 'dives']);
+    expect(dives.map((d) => d.demo)).toEqual(GALLERY_SLOTS.map((s) => s.file.replace(/\.json$/, '')));
   });
 
   it('covers the 28 dives the thesis lists', () => {
-    const covered = new Set(rebuilt.manifest.dives.filter((d) => !d.bad).map((d) => d.code));
+    const covered = new Set(dives.filter((d) => !d.bad).map((d) => d.code));
     const missing = THESIS_DIVES.filter((code) => !covered.has(code));
     expect(missing, `no gallery dive yet for ${missing.join(' ')}`).toEqual([]);
   });

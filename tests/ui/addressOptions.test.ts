@@ -35,7 +35,17 @@ describe('address options', () => {
     expect(addressOptions('?speed=3', '').speed).toBeNull();
     expect(addressOptions('?speed=0.1', '').speed).toBe(0.1);
     expect(addressOptions('?demo=../secret', '').demo).toBeNull();
+    expect(addressOptions('?demo=aerials/../../secret', '').demo).toBeNull();
+    expect(addressOptions('?demo=curling/stone', '').demo).toBeNull();
     expect(demoUrl('/', '107c')).toBe('/motions/diving/107c.json');
+  });
+
+  it("opens another sport's demo from its own gallery dir, the first sport's without its name", () => {
+    expect(addressOptions('?demo=aerials/fpp', '').demo).toBe('aerials/fpp');
+    expect(addressOptions('?demo=aerials%2Fbl', '').demo).toBe('aerials/bl');
+    expect(demoUrl('/ap/', 'aerials/fpp')).toBe('/ap/motions/aerials/fpp.json');
+    expect(demoUrl('/', 'diving/107c')).toBe('/motions/diving/107c.json');
+    expect(() => demoUrl('/', 'curling/stone')).toThrow(/not a demo's name/);
   });
 });
 

@@ -1,18 +1,21 @@
 /**
- * The gallery panel's reading of gallery.json: the committed manifest reads; a broken one is
- * refused with what is wrong; a dive's short link is the page's address with ?demo=NAME.
+ * The gallery panel's reading of diving's gallery.json: the committed manifest reads; a broken one
+ * is refused with what is wrong; a dive's short link is the page's address with ?demo=NAME, another
+ * sport's ?demo=SPORT/NAME; each sport's manifest is fetched from its own gallery dir.
  */
 import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { readManifest } from '../../src/ui/gallery/galleryManifest';
+import { DIVING_GALLERY_VIEW } from '../../src/ui/gallery/sports/diving';
 import { demoLink, galleryUrl } from '../../src/ui/gallery/galleryLoad';
 
 const committed = JSON.parse(readFileSync('public/motions/diving/gallery.json', 'utf8'));
+const read = (json: unknown) => readManifest(json, 'diving', DIVING_GALLERY_VIEW.check);
 
 describe('the gallery manifest as the panel reads it', () => {
   it('reads the committed gallery.json', () => {
-    const manifest = readManifest(committed);
-    expect(manifest.dives.length).toBeGreaterThan(0);
+    const manifest = read(committed);
+    expect(manifest.entries.length).toBeGreaterThan(0);
     expect(manifest.figure.points[manifest.figure.head]).toBe('head');
   });
 
@@ -31,11 +34,15 @@ describe('the gallery manifest as the panel reads it', () => {
       ],
       [{ ...committed, dives: [{ ...dive, poses: [{ t: 1, points: [[0, 0]] }] }] }, /pose does not match/],
     ];
-    for (const [json, message] of cases) expect(() => readManifest(json)).toThrow(message);
+    for (const [json, message] of cases) expect(() => read(json)).toThrow(message);
   });
 
   it('gives each dive a short demo link under the app base', () => {
-    expect(galleryUrl('/ap/')).toBe('/ap/motions/diving/gallery.json');
+    expect(galleryUrl('/ap/', 'diving')).toBe('/ap/motions/diving/gallery.json');
+    expect(galleryUrl('/ap/', 'aerials')).toBe('/ap/motions/aerials/gallery.json');
+    expect(demoLink('https://example.org/ap/', '/ap/', 'aerials/fpp')).toBe(
+      'https://example.org/ap/?demo=aerials/fpp',
+    );
     expect(demoLink('https://example.org/ap/?speed=0.5#m1.x', '/ap/', '105b')).toBe(
       'https://example.org/ap/?demo=105b',
     );

@@ -1,35 +1,31 @@
 /**
- * The gallery: a modal dialog listing the thesis's platform dives (and its deliberately bad entry,
- * figure 5.6) from the manifest: dive number, name, DD, platform, entry angle and a pose strip. A
- * click (or Enter, or Space) on a dive opens it through the motion opener, so the motion it
- * replaces is kept in Recent, and plays it from the start. Each dive has its short ?demo= link,
- * copyable. Arrow keys move between the dives; Escape closes.
+ * The gallery: a modal dialog listing the gallery of the sport on screen from its manifest, in the
+ * sport's words (./sports/: diving's dive number, name, DD, platform, rise and entry angle; aerials'
+ * code, name, DD, kicker, landed or crash, air time, height, landing error, take-off speed), each
+ * with a pose strip; the codes the sport has not authored yet follow, marked so (the gallery is
+ * growing). A click (or Enter, or Space) on a motion opens it through the motion opener, so the
+ * motion it replaces is kept in Recent, and plays it from the start. Each has its short ?demo=
+ * link, copyable. Arrow keys move between the motions; Escape closes.
  */
 import { useEffect, useRef, useState, type KeyboardEvent } from 'react';
-import { useMotions, useRefiner } from '../driverContext';
+import { sportOf, type SportId } from '../../sports';
+import { useMotions, useRefiner, useSession } from '../driverContext';
 import { demoLink, loadGallery } from './galleryLoad';
-import type { GalleryEntry, GalleryManifest } from './galleryManifest';
+import { listKey, type GalleryEntryBase, type GalleryFigure, type GalleryManifest } from './galleryManifest';
 import { PoseStrip } from './PoseStrip';
+import { GALLERY_VIEWS } from './sports';
+import type { GalleryView } from './sports/view';
 
 const BASE = import.meta.env.BASE_URL;
 
-const ddText = (dd: number | null) => (dd === null ? 'DD –' : `DD ${dd.toFixed(1)}`);
-const angleText = (angle: number | null) => (angle === null ? 'no entry' : `entry ${Math.round(angle)}°`);
-/** how high the takeoff carried the diver: what a coach sees first of a takeoff */
-const riseText = (rise: number | null) => (rise === null ? 'no takeoff' : `rise ${rise.toFixed(2)} m`);
-
-/** A dive whose motion no longer makes its number with honest takeoffs says so (issue 9). */
-const notYet = (d: GalleryEntry) =>
-  `this motion now simulates as ${d.recognized ?? 'no dive number'}: it has not yet been re-authored for takeoffs from the feet`;
-
 /** Everything a row says, for its accessible name. */
-const rowLabel = (d: GalleryEntry) =>
-  [`${d.code} ${d.name}`, ddText(d.dd), `${d.platform} m`, riseText(d.rise), angleText(d.entryAngle)]
-    .concat(d.bad === 'entry' ? [`bad entry: ${d.verdict ?? 'the entry is not clean'}`] : [])
-    .concat(d.bad === 'takeoff' ? ['bad takeoff'] : [])
-    .concat(d.takeoff ? [d.takeoff] : [])
-    .concat(d.recognized !== d.code ? [notYet(d)] : [])
+const rowLabel = (e: GalleryEntryBase, view: GalleryView) => {
+  const badge = view.badge(e);
+  return [`${e.code} ${e.name}`, ...view.facts(e)]
+    .concat(badge ? [badge] : [])
+    .concat(view.notes(e).map((n) => n.text))
     .join(', ');
+};
 
 /** The keys that move the focus in the list, to the index they go to. */
 const MOVES: Readonly<Record<string, (i: number, n: number) => number>> = {
@@ -65,68 +61,108 @@ function CopyLink({ url, code }: { url: string; code: string }) {
 }
 
 function GalleryRow({
-  dive,
+  entry,
+  view,
   figure,
   onPick,
 }: {
-  dive: GalleryEntry;
-  figure: GalleryManifest['figure'];
-  onPick: (dive: GalleryEntry) => void;
+  entry: GalleryEntryBase;
+  view: GalleryView;
+  figure: GalleryFigure;
+  onPick: (entry: GalleryEntryBase) => void;
 }) {
+  const [dd, ...facts] = view.facts(entry);
+  const badge = view.badge(entry);
   return (
-    <li className={dive.bad ? 'gallery-row gallery-bad' : 'gallery-row'} data-code={dive.code}>
-      <button type="button" className="gallery-pick" aria-label={rowLabel(dive)} onClick={() => onPick(dive)}>
+    <li className={entry.bad ? 'gallery-row gallery-bad' : 'gallery-row'} data-code={entry.code}>
+      <button
+        type="button"
+        className="gallery-pick"
+        aria-label={rowLabel(entry, view)}
+        onClick={() => onPick(entry)}
+      >
         <PoseStrip
           figure={figure}
-          poses={dive.poses}
-          label={`${dive.code}: ${dive.poses.length} side views from takeoff to entry`}
+          poses={entry.poses}
+          label={`${entry.code}: ${entry.poses.length} side views across the flight`}
         />
-        <span className="gallery-code">{dive.code}</span>
-        <span className="gallery-name">{dive.name}</span>
+        <span className="gallery-code">{entry.code}</span>
+        <span className="gallery-name">{entry.name}</span>
         <span className="gallery-facts">
-          <span className="gallery-dd">{ddText(dive.dd)}</span> · {dive.platform} m · {riseText(dive.rise)} ·{' '}
-          {angleText(dive.entryAngle)}
+          <span className="gallery-dd">{dd}</span>
+          {facts.map((fact) => (
+            <span key={fact} className="gallery-fact">
+              {' '}
+              · {fact}
+            </span>
+          ))}
         </span>
-        {dive.bad && <span className="gallery-badge">bad {dive.bad}</span>}
+        {badge && <span className="gallery-badge">{badge}</span>}
       </button>
-      {dive.bad === 'entry' && <p className="gallery-verdict">{dive.verdict}</p>}
-      {dive.takeoff && <p className="gallery-takeoff">{dive.takeoff}</p>}
-      {dive.recognized !== dive.code && <p className="gallery-not-yet">{notYet(dive)}</p>}
-      <CopyLink url={demoLink(location.href, BASE, dive.demo)} code={dive.code} />
+      {view.notes(entry).map((note) => (
+        <p key={note.className} className={note.className}>
+          {note.text}
+        </p>
+      ))}
+      <CopyLink url={demoLink(location.href, BASE, entry.demo)} code={entry.code} />
     </li>
   );
 }
 
+/** A code the sport's gallery will have, not authored yet: listed so the gallery reads as growing. */
+function PendingRow({ code, name }: { code: string; name: string }) {
+  return (
+    <li
+      className="gallery-row gallery-pending"
+      data-code={code}
+      aria-label={`${code} ${name}, not authored yet`}
+    >
+      <span className="gallery-code">{code}</span>
+      <span className="gallery-name">{name}</span>
+      <span className="gallery-facts muted">not authored yet</span>
+    </li>
+  );
+}
+
+/** The sport's codes that have no motion in its manifest yet, in the sport's order. */
+const unauthored = (sport: SportId, manifest: GalleryManifest): string[] =>
+  sportOf(sport).gallery.pending.filter((code) => !manifest.entries.some((e) => e.code === code));
+
 export function GalleryPanel({ onClose }: { onClose: () => void }) {
   const { opener } = useMotions();
   const refiner = useRefiner();
+  const sport = useSession((s) => s.setting.sport);
+  const view = GALLERY_VIEWS[sport];
   const dialog = useRef<HTMLDialogElement>(null);
   const list = useRef<HTMLOListElement>(null);
-  const [manifest, setManifest] = useState<GalleryManifest | null>(null);
+  // the manifest with the sport it is of: a manifest of the sport before is never listed as this one's
+  const [shown, setShown] = useState<{ sport: SportId; manifest: GalleryManifest } | null>(null);
   const [problem, setProblem] = useState<string | null>(null);
+  const manifest = shown?.sport === sport ? shown.manifest : null;
 
   useEffect(() => {
     const d = dialog.current;
     if (d && !d.open) d.showModal();
     let live = true;
-    loadGallery(BASE).then(
-      (m) => live && setManifest(m),
+    setProblem(null);
+    loadGallery(BASE, sport).then(
+      (m) => live && setShown({ sport, manifest: m }),
       (err: unknown) => live && setProblem(err instanceof Error ? err.message : String(err)),
     );
     return () => {
       live = false;
     };
-  }, []);
+  }, [sport]);
 
-  // once the dives are listed, the keyboard starts on the first one (Enter opens it, arrows move)
+  // once the motions are listed, the keyboard starts on the first one (Enter opens it, arrows move)
   useEffect(() => {
     list.current?.querySelector<HTMLButtonElement>('.gallery-pick')?.focus();
   }, [manifest]);
 
-  const pick = async (dive: GalleryEntry) => {
+  const pick = async (entry: GalleryEntryBase) => {
     dialog.current?.close();
     // through the opener: the motion on the timeline goes to Recent first
-    if (!(await opener.openDemo(dive.demo))) return;
+    if (!(await opener.openDemo(entry.demo))) return;
     refiner.seek(0);
     if (!refiner.playhead.playing) refiner.togglePlay();
   };
@@ -143,7 +179,7 @@ export function GalleryPanel({ onClose }: { onClose: () => void }) {
   return (
     <dialog ref={dialog} className="gallery" aria-labelledby="gallery-title" onClose={onClose}>
       <header className="gallery-head">
-        <h2 id="gallery-title">Gallery: the thesis's platform dives</h2>
+        <h2 id="gallery-title">Gallery: {view.title}</h2>
         <button type="button" onClick={() => dialog.current?.close()} aria-label="close the gallery">
           Close
         </button>
@@ -151,9 +187,18 @@ export function GalleryPanel({ onClose }: { onClose: () => void }) {
       {problem && <p className="gallery-problem">{problem}</p>}
       {!manifest && !problem && <p className="muted">Loading the gallery…</p>}
       {manifest && (
-        <ol ref={list} className="gallery-list" aria-label="gallery dives" onKeyDown={move}>
-          {manifest.dives.map((dive) => (
-            <GalleryRow key={dive.file} dive={dive} figure={manifest.figure} onPick={(d) => void pick(d)} />
+        <ol ref={list} className="gallery-list" aria-label={`gallery ${listKey(sport)}`} onKeyDown={move}>
+          {manifest.entries.map((entry) => (
+            <GalleryRow
+              key={entry.file}
+              entry={entry}
+              view={view}
+              figure={manifest.figure}
+              onPick={(e) => void pick(e)}
+            />
+          ))}
+          {unauthored(sport, manifest).map((code) => (
+            <PendingRow key={code} code={code} name={view.nameOf(code)} />
           ))}
         </ol>
       )}
