@@ -3,18 +3,34 @@
  * of public/motions/diving/gallery.json with its number, DD and a pose-strip thumbnail (the bad
  * entry marked, with its verdict); arrow keys move between the dives and Escape closes; a click on
  * 101B opens it through the opener and plays it from the start, the result card says 101B, the
- * trajectory is the manifest's (Node's hash), and the motion it replaced is in Recent.
+ * trajectory is the manifest's (Node's hash), and the motion it replaced is in Recent. With aerials
+ * chosen, the gallery is aerials': its three jumps in a skier's words with their pose strips, the
+ * thesis's other jumps marked not authored yet, and a jump's ?demo= link opens it in a fresh page
+ * in aerials, on its kicker, to its code and the manifest's trajectory.
  */
 import { describe, expect, inject, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { browserForFile } from './browser';
-import { openApp, waitForRecording } from './appPage';
+import { openApp, sessionState, waitForRecording, waitForStatus, waitForView } from './appPage';
 import { recordMeasurement } from './measurements';
 import { readManifest } from '../../src/ui/gallery/galleryManifest';
+import { DIVING_GALLERY_VIEW, type DivingGalleryEntry } from '../../src/ui/gallery/sports/diving';
+import { AERIALS_GALLERY_VIEW, type AerialsGalleryEntry } from '../../src/ui/gallery/sports/aerials';
+import { AERIALS } from '../../src/sports/aerials';
 import { galleryDive } from './dives';
 
 const url = inject('appUrl');
-const manifest = readManifest(JSON.parse(readFileSync('public/motions/diving/gallery.json', 'utf8')));
+const diving = readManifest<DivingGalleryEntry>(
+  JSON.parse(readFileSync('public/motions/diving/gallery.json', 'utf8')),
+  'diving',
+  DIVING_GALLERY_VIEW.check,
+);
+const manifest = { ...diving, dives: diving.entries };
+const aerials = readManifest<AerialsGalleryEntry>(
+  JSON.parse(readFileSync('public/motions/aerials/gallery.json', 'utf8')),
+  'aerials',
+  AERIALS_GALLERY_VIEW.check,
+);
 const motion101B = galleryDive('101b.json');
 const browser = browserForFile();
 
@@ -96,4 +112,65 @@ describe('the gallery in a browser', () => {
     expect(problems).toEqual([]);
     await page.close();
   });
+
+  it("with aerials chosen lists aerials' jumps and the ones not authored yet; a jump's demo link opens it in aerials on its kicker", async () => {
+    const { page, problems } = await openApp(browser.context, url, 1280, 800);
+    await waitForView(page);
+    await page.getByRole('group', { name: 'sport' }).getByRole('button', { name: 'aerials' }).click();
+    await waitForStatus(page, 'ready');
+    const dialog = page.getByRole('dialog', { name: "Gallery: the thesis's aerial jumps" });
+    const opening = Date.now();
+    await page.getByRole('button', { name: 'Gallery', exact: true }).click();
+    const list = dialog.getByRole('list', { name: 'gallery jumps' });
+    await list.waitFor();
+    recordMeasurement('aerialsGalleryOpenMs', Date.now() - opening);
+    expect(await dialog.getByRole('list', { name: 'gallery dives' }).count()).toBe(0);
+
+    // the three jumps, in order, each in a skier's words with its pose strip and demo link
+    const jumps = list.locator('li:has(.gallery-pick)');
+    expect(aerials.entries.map((j) => j.code)).toEqual(['bL', 'fT', 'fPP']);
+    expect(await jumps.count()).toBe(aerials.entries.length);
+    for (const [i, jump] of aerials.entries.entries()) {
+      const row = jumps.nth(i);
+      expect(await row.getAttribute('data-code')).toBe(jump.code);
+      const label = await row.locator('.gallery-pick').getAttribute('aria-label');
+      expect(label).toMatch(new RegExp(`^${jump.code} ${jump.name.replace(/[()]/g, '\\$&')}, DD `));
+      expect(label).toContain(`${jump.kicker} kicker, landed, air ${jump.airTime!.toFixed(2)} s`);
+      expect(label).toContain(`landing error ${jump.landingError!.toFixed(1)}° RMS`);
+      const strip = row.getByRole('img');
+      expect(await strip.getAttribute('data-poses')).toBe(String(jump.poses.length));
+      expect(await strip.locator('line').count()).toBe(jump.poses.length * aerials.figure.bones.length);
+      expect(await row.getByRole('link').getAttribute('href')).toBe(`${url}?demo=${jump.demo}`);
+    }
+    expect(await list.locator('li[data-code="bL"] .gallery-dd').textContent()).toBe('DD 2.05');
+    // the jumps to come: listed, not broken, with nothing to open
+    const pending = list.locator('li.gallery-pending');
+    const unauthored = AERIALS.gallery.pending.filter(
+      (code) => !aerials.entries.some((j) => j.code === code),
+    );
+    expect(unauthored.length).toBeGreaterThan(0);
+    expect(await pending.count()).toBe(unauthored.length);
+    for (const [i, code] of unauthored.entries()) {
+      expect(await pending.nth(i).getAttribute('data-code')).toBe(code);
+      expect(await pending.nth(i).textContent()).toContain('not authored yet');
+      expect(await pending.nth(i).getByRole('link').count()).toBe(0);
+    }
+    await page.screenshot({ path: 'test-results/gallery-aerials.png' });
+    const fpp = aerials.entries.find((j) => j.code === 'fPP')!;
+    const href = await list.locator('li[data-code="fPP"]').getByRole('link').getAttribute('href');
+    expect(problems).toEqual([]);
+    await page.close();
+
+    // the link in a fresh page: aerials on the big kicker, fPP on the result card, the manifest's trajectory
+    const fresh = await openApp(browser.context, href!, 1280, 800);
+    await waitForRecording(fresh.page);
+    const card = fresh.page.getByRole('region', { name: 'result' });
+    await card.waitFor({ timeout: 120_000 });
+    expect(await card.getByTestId('motion-code').textContent()).toBe('fPP');
+    const state = await sessionState(fresh.page);
+    expect(state.setting).toEqual({ sport: 'aerials', environment: { kicker: fpp.kicker } });
+    expect(state.report?.trajectoryHash).toBe(fpp.trajectoryHash);
+    expect(fresh.problems).toEqual([]);
+    await fresh.page.close();
+  }, 300_000);
 });

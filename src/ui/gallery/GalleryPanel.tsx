@@ -7,12 +7,12 @@
  * motion it replaces is kept in Recent, and plays it from the start. Each has its short ?demo=
  * link, copyable. Arrow keys move between the motions; Escape closes.
  */
-import { useEffect, useRef, useState, type KeyboardEvent } from 'react';
+import { Fragment, useEffect, useMemo, useRef, useState, type KeyboardEvent } from 'react';
 import { sportOf, type SportId } from '../../sports';
 import { useMotions, useRefiner, useSession } from '../driverContext';
 import { demoLink, loadGallery } from './galleryLoad';
 import { listKey, type GalleryEntryBase, type GalleryFigure, type GalleryManifest } from './galleryManifest';
-import { PoseStrip } from './PoseStrip';
+import { PoseStrip, stripCell } from './PoseStrip';
 import { GALLERY_VIEWS } from './sports';
 import type { GalleryView } from './sports/view';
 
@@ -64,11 +64,13 @@ function GalleryRow({
   entry,
   view,
   figure,
+  cell,
   onPick,
 }: {
   entry: GalleryEntryBase;
   view: GalleryView;
   figure: GalleryFigure;
+  cell: number;
   onPick: (entry: GalleryEntryBase) => void;
 }) {
   const [dd, ...facts] = view.facts(entry);
@@ -84,6 +86,7 @@ function GalleryRow({
         <PoseStrip
           figure={figure}
           poses={entry.poses}
+          cell={cell}
           label={`${entry.code}: ${entry.poses.length} side views across the flight`}
         />
         <span className="gallery-code">{entry.code}</span>
@@ -91,10 +94,11 @@ function GalleryRow({
         <span className="gallery-facts">
           <span className="gallery-dd">{dd}</span>
           {facts.map((fact) => (
-            <span key={fact} className="gallery-fact">
+            // the space outside the span: the facts wrap between one another, never inside one
+            <Fragment key={fact}>
               {' '}
-              · {fact}
-            </span>
+              <span className="gallery-fact">· {fact}</span>
+            </Fragment>
           ))}
         </span>
         {badge && <span className="gallery-badge">{badge}</span>}
@@ -139,6 +143,7 @@ export function GalleryPanel({ onClose }: { onClose: () => void }) {
   const [shown, setShown] = useState<{ sport: SportId; manifest: GalleryManifest } | null>(null);
   const [problem, setProblem] = useState<string | null>(null);
   const manifest = shown?.sport === sport ? shown.manifest : null;
+  const cell = useMemo(() => stripCell(manifest?.entries.flatMap((e) => e.poses) ?? []), [manifest]);
 
   useEffect(() => {
     const d = dialog.current;
@@ -194,6 +199,7 @@ export function GalleryPanel({ onClose }: { onClose: () => void }) {
               entry={entry}
               view={view}
               figure={manifest.figure}
+              cell={cell}
               onPick={(e) => void pick(e)}
             />
           ))}

@@ -31,7 +31,9 @@ const DD_SOURCES: readonly DdSource[] = ['listed', 'fitted rule', 'none known'];
 
 /** the FIS list's DDs have up to three decimals (3.525); a fitted one is marked as such */
 const ddWords = (e: AerialsGalleryEntry) =>
-  ddText(e.dd, String) + (e.ddSource === 'fitted rule' ? ' (fitted rule)' : '');
+  e.ddSource === 'none known'
+    ? 'DD none known'
+    : ddText(e.dd, String) + (e.ddSource === 'fitted rule' ? ' (fitted rule)' : '');
 const or = (v: number | null, text: (v: number) => string, none: string) => (v === null ? none : text(v));
 
 export const AERIALS_GALLERY_VIEW: GalleryView<AerialsGalleryEntry> = {
