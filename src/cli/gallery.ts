@@ -11,12 +11,14 @@ import { buildGallery, manifestFile, manifestText } from './galleryBuild';
 
 for (const sport of SPORT_IDS) {
   const start = performance.now();
-  const { manifest, missing } = buildGallery(sport, galleryBuildOf(sport));
+  const build = galleryBuildOf(sport);
+  const { manifest, missing } = buildGallery(sport, build);
   const file = manifestFile(sport);
   writeFileSync(file, manifestText(sport, manifest));
   for (const e of manifest.entries) {
     const mark = e.bad ? ` (bad ${e.bad})` : e.recognized === e.code ? '' : ' (NOT RECOGNIZED)';
-    process.stdout.write(`${sport} ${e.file}: ${e.code} recognized as ${e.recognized ?? 'nothing'}${mark}\n`);
+    const recognized = `${e.code} recognized as ${e.recognized ?? 'nothing'}`;
+    process.stdout.write(`${sport} ${e.file}: ${recognized}, ${build.summary(e)}${mark}\n`);
   }
   const seconds = ((performance.now() - start) / 1000).toFixed(1);
   const words = sportOf(sport).words.motion;

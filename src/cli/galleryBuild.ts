@@ -61,6 +61,8 @@ export interface SportGalleryBuild<
     doc: SportMotionDocument<S>,
     report: SportTypes[S]['report'],
   ) => Omit<E, 'file' | 'demo' | 'poses'>;
+  /** what `npm run gallery` prints of an entry after its code ("entry 9 deg", "landed, 32.8 deg RMS") */
+  readonly summary: (e: E) => string;
 }
 
 /** The file the sport's manifest is written to, from the project's root. */

@@ -58,6 +58,8 @@ export const AERIALS_GALLERY_BUILD: SportGalleryBuild<'aerials', AerialsGalleryE
       ['tailR', 'tipR'],
     ],
   },
+  summary: (j) =>
+    `${j.kicker} kicker, ${j.landed ? 'landed' : `crash (${j.crash ?? 'not upright'})`}, landing error ${j.landingError ?? '-'} deg RMS`,
   fields: (slot, doc, report) => {
     const difficulty = jumpDifficulty(jumpCode(slot.code));
     return {

@@ -50,6 +50,11 @@ export const DIVING_GALLERY_BUILD: SportGalleryBuild<'diving', DivingGalleryEntr
       ['ankleR', 'toeR'],
     ],
   },
+  summary: (d) => {
+    const angle = d.entryAngle === null ? 'no entry' : `entry ${d.entryAngle} deg`;
+    const bad = d.bad ? `: ${d.bad === 'entry' ? d.verdict : d.takeoff}` : '';
+    return angle + bad;
+  },
   fields: (slot, doc, report) => {
     const platform = doc.environment.platform;
     const bad = slot.bad as DivingGalleryEntry['bad'];
