@@ -12,8 +12,12 @@ import { AERIALS, AERIALS_GALLERY_SLOTS, THESIS_JUMPS } from '../../../src/sport
 import { AERIALS_ENGINE } from '../../../src/sports/aerials/engine';
 import type { AerialsEnvironment } from '../../../src/sports/aerials';
 
-/** measured landing error (deg RMS, the thesis's metric) of each, as authored */
-const LANDING_ERROR: Readonly<Record<string, number>> = { bL: 32.8, fT: 19.3, fPP: 50.3 };
+/**
+ * measured landing error (deg RMS, the thesis's metric) of each: as the search left them 32.8,
+ * 19.3 and 50.3; then the landing event's time, x and y each tuned by the app's optimizer (21
+ * samples of the landing cost, in turn)
+ */
+const LANDING_ERROR: Readonly<Record<string, number>> = { bL: 16.3, fT: 7.8, fPP: 13.3 };
 
 describe('the aerials gallery', () => {
   it.each(AERIALS_GALLERY_SLOTS)('$file is a $code that lands', (slot) => {
