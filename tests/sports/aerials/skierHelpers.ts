@@ -55,7 +55,7 @@ export function runUntil(
 
 /**
  * The straight jump of straightJump.test.ts, found by a search over the actions' times and
- * parameters (scratch/aerAuthor.ts): start (single), crouch, takeoff forward before the kicker
+ * parameters (the search npm run author-jump does): start (single), crouch, takeoff forward before the kicker
  * (the trunk 4 deg forward, 96 % of the legs' strength), layout just after the lip, landing.
  */
 export const STRAIGHT_JUMP = [
