@@ -109,6 +109,31 @@ describe('the optimizer', () => {
     expect(fixed.entryCost!).toBeCloseTo(r.after.cost, 6);
   });
 
+  it("brings a jump whose landing came 0.2 s late back to a landing (the thesis's ski-jump metric)", () => {
+    const doc = motionOfSport(
+      parseMotionJson(readFileSync('public/motions/aerials/ft.json', 'utf8')),
+      'aerials',
+    );
+    const last = doc.events.length - 1;
+    const late = doc.events.map((e, i) => (i === last ? { ...e, t: e.t + 0.2 } : e));
+    const lateReport = simulateMotion({ ...doc, events: late }).report;
+    const r = optimizeEvent(doc, late, last, 't');
+    expect(r.samples).toHaveLength(21);
+    expect(r.after.cost).toBeLessThan(r.before.cost);
+    expect(r.window.from).toBeLessThanOrEqual(r.after.value);
+    expect(r.window.to).toBeGreaterThanOrEqual(r.after.value);
+    const fixed = simulateMotion({ ...doc, events: r.events as typeof doc.events }).report;
+    // measured: 0.2 s late (8.16 s) it lands in a hand drag, 29.9 deg RMS until then; the optimizer
+    // puts the landing at 8.01 s and the fT lands again, 9.2 deg RMS (a crash costs as much as no
+    // landing: by the landing error alone it chose a hand drag at 7.9)
+    expect(lateReport.landed).toBe(false);
+    expect(fixed.code).toBe('fT');
+    expect(fixed.landed).toBe(true);
+    expect(fixed.landingErrorDeg!).toBeLessThan(lateReport.landingErrorDeg ?? Infinity);
+    // the cost the optimizer saw is the cost of the full simulation
+    expect(fixed.landingCost!).toBeCloseTo(r.after.cost, 6);
+  });
+
   it('optimizes an x or y too (which the thesis did not)', () => {
     const doc = motionOfSport(
       parseMotionJson(readFileSync('public/motions/diving/101a.json', 'utf8')),

@@ -123,7 +123,13 @@ export const AERIALS_ENGINE: SportEngine<AerialsEnvironment, AerialsReport> = {
     label: 'landing cost',
     unit: 'rad²',
     worst: NO_LANDING_COST,
-    cost: (recording: Recording, { kicker }) => analyzeJump(recording, kicker).landingCost ?? NO_LANDING_COST,
+    // the thesis's landing cost, but a crash costs as much as no landing: a hand brushing the snow
+    // just after the touchdown ends the jump early, and the error until then can be small (an fT
+    // landed 0.2 s late was "fixed" into a hand drag at 7.9 deg RMS before this)
+    cost: (recording: Recording, { kicker }) => {
+      const a = analyzeJump(recording, kicker);
+      return a.landed && a.landingCost !== null ? a.landingCost : NO_LANDING_COST;
+    },
     windowTolerance: LANDING_WINDOW_TOLERANCE,
     measured: landingMeasured,
   },
