@@ -21,9 +21,9 @@
  * Moments (RecordedMoments, s): lastSupportContact, the last step a ski's base touched the in-run
  * or the kicker (up to the lip: the take-off); touchdown, the first touch of anything past the
  * kicker's back face after it (the landing area, or the table short of the knoll: a short landing
- * is a landing too); landingAreaEnd, the skis past the end of the landing hill; gateOpened; and each part's first
- * touch of the snow anywhere (handsTouch, trunkTouch, headTouch, seatTouch: landing.ts
- * TOUCH_MOMENTS), from which a crash is named.
+ * is a landing too); landingAreaEnd, the skis past the end of the landing hill; gateOpened; and
+ * each part's first touch of the snow anywhere (handsTouch, trunkTouch, headTouch, seatTouch:
+ * landing.ts TOUCH_MOMENTS), from which a crash is named.
  */
 import { Body, Box, Quaternion, Vec3 } from 'cannon-es';
 import {
