@@ -23,6 +23,7 @@ import {
 } from 'three';
 import type { Palette } from './colors';
 import { seededRandom } from '../sim/seededRandom';
+import { BallisticGrains } from './grains';
 
 /** m/s^2, only for the droplets' arcs */
 const DROPLET_GRAVITY = 9.81;
@@ -32,8 +33,6 @@ const FOAM_LIFE = 3;
 const MAX_DECALS = 12;
 /** m: drawn size of a droplet */
 const DROPLET_SIZE = 0.18;
-/** droplets vanish when below this (m) */
-const HIDDEN_Y = -50;
 
 interface Decal {
   readonly mesh: Mesh;
@@ -66,33 +65,24 @@ function dotTexture(size = 32): DataTexture {
 
 export class Splash {
   readonly object = new Group();
-  private readonly capacity: number;
-  private readonly positions: Float32Array;
+  private readonly droplets: BallisticGrains;
+  /** per droplet r, g, b, alpha (alpha 0: not showing) */
   private readonly colors: Float32Array;
-  private readonly velocities: Float32Array;
-  private readonly alive: Uint8Array;
-  private readonly ages: Float32Array;
   private readonly geometry = new BufferGeometry();
   private readonly pointsMaterial: PointsMaterial;
   private readonly dot = dotTexture();
   private readonly ringGeometry = new RingGeometry(0.92, 1, 64);
   private readonly foamGeometry = new CircleGeometry(1, 48);
   private readonly decals: Decal[] = [];
-  private next = 0;
-  private live = 0;
   private seed = 1;
   private splashColor = 0xffffff;
 
   constructor(capacity = 2000) {
-    this.capacity = capacity;
     this.object.name = 'splash';
-    this.positions = new Float32Array(capacity * 3).fill(HIDDEN_Y);
+    this.droplets = new BallisticGrains(capacity);
     this.colors = new Float32Array(capacity * 4).fill(1);
     for (let i = 0; i < capacity; i++) this.colors[i * 4 + 3] = 0;
-    this.velocities = new Float32Array(capacity * 3);
-    this.alive = new Uint8Array(capacity);
-    this.ages = new Float32Array(capacity);
-    this.geometry.setAttribute('position', new BufferAttribute(this.positions, 3));
+    this.geometry.setAttribute('position', new BufferAttribute(this.droplets.positions, 3));
     this.geometry.setAttribute('color', new BufferAttribute(this.colors, 4));
     this.pointsMaterial = new PointsMaterial({
       size: DROPLET_SIZE,
@@ -110,7 +100,7 @@ export class Splash {
 
   /** Whether anything is still showing. */
   get active(): boolean {
-    return this.live > 0 || this.decals.some((d) => d.active);
+    return this.droplets.active || this.decals.some((d) => d.active);
   }
 
   /** Starts a splash at (x, z) on the surface. */
@@ -119,12 +109,9 @@ export class Splash {
     const rand = seededRandom(this.seed++);
     const count = Math.round(150 + 900 * s);
     const spread = 0.12 + 0.25 * s;
+    const { positions, velocities } = this.droplets;
     for (let n = 0; n < count; n++) {
-      const i = this.next;
-      this.next = (this.next + 1) % this.capacity;
-      if (!this.alive[i]) this.live++;
-      this.alive[i] = 1;
-      this.ages[i] = 0;
+      const i = this.droplets.throwOne();
       const angle = 2 * Math.PI * rand();
       const r = spread * Math.sqrt(rand());
       const column = rand() < 0.3;
@@ -132,12 +119,12 @@ export class Splash {
       const out = column ? 0.2 + 0.5 * rand() : (0.8 + 1.8 * rand()) * (0.5 + s);
       const up = column ? (3 + 4 * rand()) * (0.4 + s) : (1.5 + 3 * rand()) * (0.4 + 0.8 * s);
       const p = i * 3;
-      this.positions[p] = x + r * Math.cos(angle);
-      this.positions[p + 1] = 0.02;
-      this.positions[p + 2] = z + r * Math.sin(angle);
-      this.velocities[p] = out * Math.cos(angle);
-      this.velocities[p + 1] = up;
-      this.velocities[p + 2] = out * Math.sin(angle);
+      positions[p] = x + r * Math.cos(angle);
+      positions[p + 1] = 0.02;
+      positions[p + 2] = z + r * Math.sin(angle);
+      velocities[p] = out * Math.cos(angle);
+      velocities[p + 1] = up;
+      velocities[p + 2] = out * Math.sin(angle);
       this.colors[i * 4 + 3] = 0.9;
     }
     this.addDecal(this.ringGeometry, x, z, 0.3, 1.6 + 2.4 * s, 0.85, RING_LIFE, 0);
@@ -149,22 +136,15 @@ export class Splash {
   /** Advances everything by dt seconds. */
   update(dt: number): void {
     if (!(dt > 0)) return;
-    if (this.live > 0) {
-      for (let i = 0; i < this.capacity; i++) {
-        if (!this.alive[i]) continue;
+    if (this.droplets.active) {
+      const { positions, velocities, ages } = this.droplets;
+      // a droplet falls back into the water (y 0), fading as it flies
+      this.droplets.fly(dt, DROPLET_GRAVITY, (i) => {
         const p = i * 3;
-        this.velocities[p + 1] -= DROPLET_GRAVITY * dt;
-        this.positions[p] += this.velocities[p] * dt;
-        this.positions[p + 1] += this.velocities[p + 1] * dt;
-        this.positions[p + 2] += this.velocities[p + 2] * dt;
-        this.ages[i] += dt;
-        if (this.positions[p + 1] < 0 && this.velocities[p + 1] < 0) {
-          this.alive[i] = 0;
-          this.live--;
-          this.positions[p + 1] = HIDDEN_Y;
-          this.colors[i * 4 + 3] = 0;
-        } else this.colors[i * 4 + 3] = Math.max(0.25, 0.9 - 0.25 * this.ages[i]);
-      }
+        const back = positions[p + 1] < 0 && velocities[p + 1] < 0;
+        this.colors[i * 4 + 3] = back ? 0 : Math.max(0.25, 0.9 - 0.25 * ages[i]);
+        return back;
+      });
       this.markDirty();
     }
     for (const d of this.decals) {
@@ -185,12 +165,8 @@ export class Splash {
 
   /** Removes every droplet and ring at once. */
   clear(): void {
-    this.alive.fill(0);
-    this.live = 0;
-    for (let i = 0; i < this.capacity; i++) {
-      this.positions[i * 3 + 1] = HIDDEN_Y;
-      this.colors[i * 4 + 3] = 0;
-    }
+    this.droplets.clear();
+    for (let i = 0; i < this.droplets.capacity; i++) this.colors[i * 4 + 3] = 0;
     for (const d of this.decals) {
       d.active = false;
       d.mesh.visible = false;
