@@ -281,9 +281,13 @@ export function planOptimization(
 export const sampleKey = (plan: OptimizationPlan, value: number): number =>
   plan.parameter === 't' ? stepOf(value) : value;
 
-/** The best of the present value and the samples (the first of equals, the present one last). */
+/**
+ * The best of the present value and the samples, the present value first among equals: where no
+ * sample is better (a jump that crashes at every time costs the same everywhere) the event stays
+ * where it is, rather than moving to the first sample.
+ */
 export const bestSample = (before: Sample, samples: readonly Sample[]): Sample =>
-  [...samples, before].reduce((a, b) => (b.cost < a.cost ? b : a));
+  [before, ...samples].reduce((a, b) => (b.cost < a.cost ? b : a));
 
 /** Where the refinement searches around the best sample: one sample spacing either side; null if none. */
 export function refineBracket(plan: OptimizationPlan, best: Sample): [number, number] | null {

@@ -3,6 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { motionOfSport, parseMotionJson } from '../../src/motion/document';
 import {
+  bestSample,
   bracket,
   goldenSection,
   optimizeEvent,
@@ -24,6 +25,14 @@ describe('the optimizer', () => {
     expect(hi).toBeCloseTo(0.499, 12);
     expect(bracket(events, 3, 't', 0.15)[0]).toBeCloseTo(0.451, 12);
     expect(bracket(events, 2, 'x', 0.8)).toEqual([0, 1]);
+  });
+
+  it('keeps the present value where no sample is better (a jump that crashes at every time)', () => {
+    const crash = Math.PI * Math.PI;
+    const before = { value: 7.02, cost: crash };
+    const samples = [6.87, 6.95, 7.1].map((value) => ({ value, cost: crash }));
+    expect(bestSample(before, samples)).toBe(before);
+    expect(bestSample(before, [...samples, { value: 7.2, cost: 0.1 }]).value).toBe(7.2);
   });
 
   it('golden-section search finds the minimum of a parabola to the tolerance', () => {
