@@ -51,7 +51,7 @@ import { TOUCH_MOMENTS, type TouchingPart } from './landing';
 import { placeSkier } from './placement';
 import { skierPose } from './pose';
 import { addSite, bodyFriction, buildSite, skiFriction, type AerialSite, type SiteInWorld } from './site';
-import { BOOT_CENTER, LEG_BOXES, SKI_BASE, SKI_CENTER, SKI_HALF, SKIER } from './skier';
+import { BOOT_CENTER, BOOT_HALF, LEG_BOXES, SKI_BASE, SKI_CENTER, SKI_HALF, SKIER } from './skier';
 import { AIR_DENSITY, dragArea } from './snow';
 
 /** steps between recorded frames: 8 ms, 125 frames per second (diving's) */
@@ -69,8 +69,6 @@ export const STOPPED_FOR = 1;
 /** m: the start bar's half extents (across, up, along) and its gap ahead of the boots' toes */
 const BAR_HALF = new Vec3(0.3, 0.03, 0.02);
 const BAR_GAP = 0.001;
-/** m: the boot's length ahead of its centre (skier.ts BOOT_HALF z) */
-const BOOT_TOE = 0.125;
 
 /** What touches the snow, by link, for the crash words (landing.ts TouchingPart). */
 const PART_OF_LINK: Readonly<Record<string, Exclude<TouchingPart, 'skis'>>> = {
@@ -356,7 +354,7 @@ export class AerialsSimulation {
     const barAt = new Vec3(
       0,
       BOOT_CENTER[1] - SKI_BASE,
-      BOOT_CENTER[2] - SKI_CENTER[2] + BOOT_TOE + BAR_GAP + BAR_HALF.z,
+      BOOT_CENTER[2] - SKI_CENTER[2] + BOOT_HALF[2] + BAR_GAP + BAR_HALF.z,
     );
     this.gate.position.copy(point.vadd(surface.vmult(barAt)));
     this.gate.collisionFilterGroup = GROUP_ENVIRONMENT;

@@ -171,7 +171,8 @@ export const SKI_CENTER: Vec3Tuple = SHIN_BOOT_SKI[2].com;
 export const SKI_BASE = SKI_CENTER[1] - SKI_HALF[1];
 /** m: the boot's centre, the middle of the foot the balance keeps the centre of mass over (table frame) */
 export const BOOT_CENTER: Vec3Tuple = SHIN_BOOT_SKI[1].com;
-const BOOT_HALF: Vec3Tuple = [0.057, 0.0495, 0.125];
+/** m: the boot's box, half extents (across, up, along) */
+export const BOOT_HALF: Vec3Tuple = [0.057, 0.0495, 0.125];
 
 /** m: radius of the spheres that carry the ski on the snow */
 const BASE_RADIUS = 0.01;

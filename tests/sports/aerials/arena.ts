@@ -17,7 +17,7 @@ import { BalanceController } from '../../../src/sim/control/balance';
 import { PoseController } from '../../../src/sim/control/pose';
 import { CoulombFriction } from '../../../src/sim/friction';
 import { PhysicsWorld } from '../../../src/sim/world';
-import { SKIER, BOOT_CENTER, SKI_BASE } from '../../../src/sports/aerials/skier';
+import { SKIER, BOOT_CENTER, BOOT_HALF, SKI_BASE } from '../../../src/sports/aerials/skier';
 import { SKIER_BALANCE } from '../../../src/sports/aerials/landmarks';
 import { skierPose, type SkierPose } from '../../../src/sports/aerials/pose';
 import { placeSkier } from '../../../src/sports/aerials/placement';
@@ -30,8 +30,6 @@ const SNOW_HALF = new Vec3(5, 0.5, 20);
 /** m: the start bar's half extents (across, up, along) and its gap ahead of the boots' toes */
 const BAR_HALF = new Vec3(0.3, 0.03, 0.02);
 const BAR_GAP = 0.001;
-/** m: the boot's length ahead of its centre (skier.ts BOOT_HALF z) */
-const BOOT_TOE = 0.125;
 
 export interface SkierArena {
   physics: PhysicsWorld;
@@ -52,7 +50,7 @@ export function skierArena(pose: SkierPose, slopeDeg: number, held: boolean): Sk
   physics.addBody(snow);
   if (held) {
     // the bar's face just ahead of the boots' toes, above the ski (the ski's box does not collide)
-    const along = BOOT_TOE + BAR_GAP + BAR_HALF.z;
+    const along = BOOT_HALF[2] + BAR_GAP + BAR_HALF.z;
     const up = BOOT_CENTER[1] - SKI_BASE;
     physics.addBody(staticBox(BAR_HALF, surface, new Vec3(0, up, along)));
   }
