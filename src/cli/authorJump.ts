@@ -2,14 +2,17 @@
  * npm run author-jump -- TEMPLATE CODE [--samples 250] [--keep 8] [--landings 50] [--seed 1]
  * [--out FILE]: authors an aerial jump of the gallery by search, in two stages. A template is a
  * jump's events with each searched number written $name{lo,hi} (src/cli/jumpTemplates/<code>.template,
- * one per code; CODE "straight" asks for no somersault). (A) Random samples of every range, through the
- * aerials engine from the start gate; the samples read as CODE are kept, ranked by how near their
- * somersault is to the one that arrives square to the hill, or by their landing error if they
- * landed. (B) For the best --keep of them, random samples of the last event alone (its time, x, y),
- * re-run from the snapshot before the event ahead of it: the landing is robust once the flight is
- * right, and most samples of (A) fly right and fall. The best motion (CODE and landed, least
- * landing error) is written as a version-3 aerials document to --out (default
- * /tmp/author-jump-CODE-seed<seed>.json); progress goes to stdout.
+ * one per code; CODE "straight" asks for no somersault); its last event is the landing. (A) Random
+ * samples of every range, through the aerials engine from the start gate; the samples read as CODE
+ * are kept, ranked by how near their somersault is to arriving a little short of square (the turn
+ * left carries the skier up to square as the skis take the snow), or by their landing error if they
+ * landed. (B) For the best --keep of them, the end of the jump alone, re-run from the snapshot at
+ * the aerial event before the landing: half the time an opening (layout or twist) to slow the
+ * somersault, then the landing, and half the time one more event after the touchdown (a second
+ * landing bend, or the finish). Most samples of (A) fly right and fall: the landing is robust once
+ * the flight arrives right, and a double's arrival is set by when the skier opens. The best motion
+ * (CODE and landed, least landing error) is written as a version-3 aerials document to --out
+ * (default /tmp/author-jump-CODE-seed<seed>.json); progress goes to stdout.
  */
 import { readFileSync, writeFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
@@ -44,17 +47,22 @@ const round = (v: number) => Number(v.toFixed(4));
 
 const codeOf = (r: AerialsReport) => r.code ?? 'straight';
 /**
- * deg: the somersault that arrives square to the hill. A straight jump that lands turns some 48 deg
- * forward (the kicker sends the skier off leaning back); each somersault adds a turn to that.
+ * deg: the somersault to arrive with. Square to the hill is some 48 deg forward for a straight jump
+ * that lands (the kicker sends the skier off leaning back), and each somersault adds a turn to
+ * that; the landed somersaults arrive 20 to 50 deg short of it (bL 50, bPP 49, fPP 37, fT 20).
  */
 const turns = target === 'straight' ? 0 : (target.startsWith('b') ? -1 : 1) * (target.length - 1);
-const squareSomersault = 48 + 360 * turns;
+const ARRIVE_SHORT = 35;
+const arrivalSomersault = 48 + 360 * turns - Math.sign(turns) * ARRIVE_SHORT;
 
-/** lower is better: the code first, then landed with its error, then how long it stood (s) */
+/**
+ * lower is better: the code first, then landed with its error, then how long it stood (s); a skier
+ * who stood through the landing area but not upright at its end stood longest of the crashes
+ */
 function score(r: AerialsReport, touchdown: number | null): number {
   const code = codeOf(r) === target ? 0 : 500;
   if (r.landed) return code + (r.landingErrorDeg ?? 0);
-  const stood = (r.crashAt ?? 0) - (touchdown ?? r.crashAt ?? 0);
+  const stood = r.crash === 'not upright' ? 2.5 : (r.crashAt ?? 0) - (touchdown ?? r.crashAt ?? 0);
   return code + 1000 - Math.min(500, 200 * stood);
 }
 
@@ -94,7 +102,7 @@ for (let n = 0; n < Number(values.samples); n++) {
   const r = AERIALS_ENGINE.report(run.simulation.recording, environment, 0, 0);
   const s = score(r, run.simulation.recording.moments.touchdown);
   if (codeOf(r) === target) {
-    const rank = r.landed ? s : Math.abs((r.read?.somersaultDegrees ?? 0) - squareSomersault);
+    const rank = r.landed ? s : Math.abs((r.read?.somersaultDegrees ?? 0) - arrivalSomersault);
     kept.push({ rank, environment, events });
   }
   consider(environment, events, r, s, 'A');
@@ -102,24 +110,40 @@ for (let n = 0; n < Number(values.samples); n++) {
 kept.sort((a, b) => a.rank - b.rank);
 process.stdout.write(`${kept.length} samples read as ${target}\n`);
 
-// (B) the landing of the best of them
+// (B) the end of the best of them: an opening, the landing, one more event after the touchdown
+const pick = <T>(a: T, b: T, p: number): T => (random() < p ? a : b);
+const between = (lo: number, hi: number) => round(lo + (hi - lo) * random());
 for (const { environment, events } of kept.slice(0, Number(values.keep))) {
-  const last = events.length - 1;
+  const aerial = events.length - 2; // the last event before the landing
   const base = AERIALS_ENGINE.simulate(environment, events);
   const simulation = base.simulation;
-  const before = base.snapshots[last - 1];
-  const touchdown = simulation.recording.moments.touchdown ?? events[last].t + 0.5;
-  const from = events[last - 1].t + 0.05;
+  const touchdown = simulation.recording.moments.touchdown ?? events[aerial + 1].t + 0.5;
+  const after = events[aerial].t + 0.05;
   for (let n = 0; n < Number(values.landings); n++) {
-    const landing = {
-      ...events[last],
-      t: round(from + (touchdown - from) * random()),
-      x: round(random()),
-      y: round(random()),
-    };
-    const tried = [...events.slice(0, last), landing];
-    simulation.restore(before);
-    AERIALS_ENGINE.runFrom(simulation, tried, last - 1, base.snapshots.slice(0, last - 1), 'finished');
+    const end: EngineEvent[] = [];
+    const opening = between(Math.max(after, touchdown - 1.3), touchdown - 0.15);
+    const opened = random() < 0.6;
+    if (opened)
+      end.push({
+        t: opening,
+        action: pick('layout', 'twist', 0.5),
+        x: between(0.3, 0.7),
+        y: round(random()),
+      });
+    const landingAt = opened
+      ? between(opening + 0.1, Math.min(touchdown, opening + 0.7))
+      : between(Math.max(after, touchdown - 0.9), touchdown);
+    end.push({ ...events[aerial + 1], t: landingAt, x: round(random()), y: round(random()) });
+    if (random() < 0.5)
+      end.push({
+        t: between(Math.max(landingAt + 0.02, touchdown - 0.1), touchdown + 0.9),
+        action: pick('landing', 'finish', 0.6),
+        x: round(random()),
+        y: round(random()),
+      });
+    const tried = [...events.slice(0, aerial + 1), ...end];
+    simulation.restore(base.snapshots[aerial]);
+    AERIALS_ENGINE.runFrom(simulation, tried, aerial, base.snapshots.slice(0, aerial), 'finished');
     const r = AERIALS_ENGINE.report(simulation.recording, environment, 0, 0);
     consider(environment, tried, r, score(r, simulation.recording.moments.touchdown), 'B');
   }

@@ -1,6 +1,6 @@
 /**
- * npm run author-jump: a short search (two samples of the straight jump's template, one landing
- * sample) writes a version-3 aerials document the app reads, on the template's kicker, its events
+ * npm run author-jump: a short search (two samples of the straight jump's template, one sample of
+ * its end) writes a version-3 aerials document the app reads, on the template's kicker, its events
  * in the template's order; a missing argument exits with code 2.
  */
 import { describe, expect, it } from 'vitest';
@@ -32,13 +32,13 @@ describe('author-jump CLI', () => {
     const doc = parseMotionJson(readFileSync(out, 'utf8'));
     expect(doc.sport).toBe('aerials');
     expect(doc.environment).toEqual({ kicker: 'small' });
-    expect(doc.events.map((e) => e.action)).toEqual([
-      'start-small',
-      'crouch-arms-up',
-      'takeoff-forward',
-      'layout',
-      'landing',
-    ]);
+    // the template's events up to its aerial position, then the end the search tried: perhaps an
+    // opening, the landing, perhaps one more landing bend or the finish
+    const actions = doc.events.map((e) => e.action);
+    expect(actions.slice(0, 4)).toEqual(['start-small', 'crouch-arms-up', 'takeoff-forward', 'layout']);
+    const end = actions.slice(4);
+    expect(end).toContain('landing');
+    expect(end.every((a) => ['layout', 'twist', 'landing', 'finish'].includes(a)), end.join()).toBe(true);
   }, 120_000);
 
   it('says how to call it when an argument is missing', () => {

@@ -42,7 +42,11 @@ export const AERIALS_GALLERY_SLOTS: readonly {
   readonly file: string;
   readonly code: string;
   readonly bad: null;
-}[] = ['bL', 'fT', 'fPP', 'bPP', 'fTT'].map((code) => ({ file: `${code.toLowerCase()}.json`, code, bad: null }));
+}[] = ['bL', 'fT', 'fPP', 'bPP', 'fTT', 'bTT'].map((code) => ({
+  file: `${code.toLowerCase()}.json`,
+  code,
+  bad: null,
+}));
 
 export const AERIALS_ENVIRONMENT_SCHEMA = record(
   {

@@ -14,10 +14,17 @@ import type { AerialsEnvironment } from '../../../src/sports/aerials';
 
 /**
  * measured landing error (deg RMS, the thesis's metric) of each: bL, fT and fPP as the search left
- * them 32.8, 19.3 and 50.3, bPP 9.7, fTT 9.1; then the last event's time, x and y each tuned by the app's
+ * them 32.8, 19.3 and 50.3, bPP 9.7, fTT 9.1, bTT 15.3; then the last event's time, x and y each tuned by the app's
  * optimizer (21 samples of the landing cost, in turn)
  */
-const LANDING_ERROR: Readonly<Record<string, number>> = { bL: 16.3, fT: 7.8, fPP: 13.3, bPP: 3.8, fTT: 5.1 };
+const LANDING_ERROR: Readonly<Record<string, number>> = {
+  bL: 16.3,
+  fT: 7.8,
+  fPP: 13.3,
+  bPP: 3.8,
+  fTT: 5.1,
+  bTT: 8.8,
+};
 
 describe('the aerials gallery', () => {
   it.each(AERIALS_GALLERY_SLOTS)('$file is a $code that lands', (slot) => {
