@@ -26,7 +26,7 @@ for (const sport of SPORT_IDS) {
   if (missing.length > 0)
     process.stderr.write(`${sport} gallery: no motion file yet for ${missing.join(', ')}\n`);
   const unauthored = sportOf(sport).gallery.pending.filter(
-    (code) => !manifest.entries.some((e) => e.code === code),
+    (code) => !manifest.entries.some((e) => e.code === code && !e.bad),
   );
   if (unauthored.length > 0)
     process.stderr.write(`${sport} gallery: not authored yet: ${unauthored.join(', ')}\n`);

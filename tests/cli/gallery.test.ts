@@ -66,14 +66,14 @@ describe("aerials' gallery manifest", () => {
     expect(read(JSON.parse(committedText))).toEqual(rebuilt.manifest);
   });
 
-  it("lists every slot of aerials' definition, in order, each recognized as its code and landed", () => {
+  it("lists every slot of aerials' definition, in order, each recognized as its code and landed (the bad one a crash)", () => {
     expect(jumps.map((j) => j.file)).toEqual(AERIALS.gallery.slots.map((s) => s.file));
     expect(rebuilt.missing).toEqual([]);
     for (const j of jumps) {
       const what = `${j.file}: ${j.code} recognized as ${j.recognized}`;
       expect(j.recognized, what).toBe(j.code);
-      expect(j.landed, what).toBe(true);
-      expect(j.crash, what).toBeNull();
+      expect(j.landed, what).toBe(!j.bad);
+      expect(j.crash === null, what).toBe(!j.bad);
       expect(j.poses).toHaveLength(POSES_PER_STRIP);
       const difficulty = jumpDifficulty(parseJumpCode(j.code)!);
       expect([j.dd, j.ddSource]).toEqual([difficulty.dd, difficulty.source]);
@@ -108,10 +108,13 @@ describe("aerials' gallery manifest", () => {
       const tip = figure.points.indexOf(`tip${side}`);
       const tail = figure.points.indexOf(`tail${side}`);
       expect(figure.bones).toContainEqual([tail, tip]);
-      const lengths = jumps.flatMap((j) => j.poses.map((p) => distance(p.points[tip], p.points[tail])));
-      // mm: a side view shows the ski at most at its length, shorter only by the little it yaws or rolls
-      expect(Math.max(...lengths)).toBeLessThanOrEqual(SKI_SPHERES_APART + 1);
-      expect(Math.min(...lengths)).toBeGreaterThan(0.97 * SKI_SPHERES_APART);
+      const lengths = (of: typeof jumps) =>
+        of.flatMap((j) => j.poses.map((p) => distance(p.points[tip], p.points[tail])));
+      // mm: a side view shows the ski at most at its length, shorter only by the little it yaws or
+      // rolls; a twisting jump (F in its code) turns the skis across the view
+      expect(Math.max(...lengths(jumps))).toBeLessThanOrEqual(SKI_SPHERES_APART + 1);
+      const untwisted = jumps.filter((j) => !j.code.slice(1).includes('F'));
+      expect(Math.min(...lengths(untwisted))).toBeGreaterThan(0.97 * SKI_SPHERES_APART);
     }
   });
 
@@ -126,7 +129,8 @@ describe("aerials' gallery manifest", () => {
   });
 
   it("leaves as not authored yet exactly the thesis's jumps that have no motion", () => {
-    const authored = jumps.map((j) => j.code);
+    // a bad jump is not its code made
+    const authored = jumps.filter((j) => !j.bad).map((j) => j.code);
     const unauthored = AERIALS.gallery.pending.filter((code) => !authored.includes(code));
     expect([...authored, ...unauthored].sort()).toEqual([...THESIS_JUMPS].sort());
     for (const code of unauthored) expect(AERIALS_GALLERY_VIEW.nameOf(code)).toMatch(/^(back|front) /);

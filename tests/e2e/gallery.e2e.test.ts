@@ -126,16 +126,18 @@ describe('the gallery in a browser', () => {
     recordMeasurement('aerialsGalleryOpenMs', Date.now() - opening);
     expect(await dialog.getByRole('list', { name: 'gallery dives' }).count()).toBe(0);
 
-    // the three jumps, in order, each in a skier's words with its pose strip and demo link
+    // the jumps, in the slots' order, each in a skier's words with its pose strip and demo link
     const jumps = list.locator('li:has(.gallery-pick)');
-    expect(aerials.entries.map((j) => j.code)).toEqual(['bL', 'fT', 'fPP']);
+    expect(aerials.entries.map((j) => j.file)).toEqual(AERIALS.gallery.slots.map((s) => s.file));
     expect(await jumps.count()).toBe(aerials.entries.length);
     for (const [i, jump] of aerials.entries.entries()) {
       const row = jumps.nth(i);
       expect(await row.getAttribute('data-code')).toBe(jump.code);
       const label = await row.locator('.gallery-pick').getAttribute('aria-label');
       expect(label).toMatch(new RegExp(`^${jump.code} ${jump.name.replace(/[()]/g, '\\$&')}, DD `));
-      expect(label).toContain(`${jump.kicker} kicker, landed, air ${jump.airTime!.toFixed(2)} s`);
+      const outcome = jump.bad ? `crash: ${jump.crash}` : 'landed';
+      expect(label).toContain(`${jump.kicker} kicker, ${outcome}, air ${jump.airTime!.toFixed(2)} s`);
+      if (jump.bad) expect(label).toContain(`bad ${jump.bad}`);
       expect(label).toContain(`landing error ${jump.landingError!.toFixed(1)}° RMS`);
       const strip = row.getByRole('img');
       expect(await strip.getAttribute('data-poses')).toBe(String(jump.poses.length));
@@ -146,7 +148,7 @@ describe('the gallery in a browser', () => {
     // the jumps to come: listed, not broken, with nothing to open
     const pending = list.locator('li.gallery-pending');
     const unauthored = AERIALS.gallery.pending.filter(
-      (code) => !aerials.entries.some((j) => j.code === code),
+      (code) => !aerials.entries.some((j) => j.code === code && !j.bad),
     );
     expect(unauthored.length).toBeGreaterThan(0);
     expect(await pending.count()).toBe(unauthored.length);

@@ -33,20 +33,27 @@ export const THESIS_JUMPS: readonly string[] = [
   'fTTT',
 ];
 
+/** The part of a deliberately bad jump that is bad. */
+export type AerialsBadPart = 'landing';
+
 /**
  * The gallery's jumps authored so far, each a file <code, lower case>.json in public/motions/aerials
  * (found by a search over the times and parameters of the app's actions, npm run author-jump):
- * recognized as its code and landed (tests/sports/aerials/gallery.test.ts).
+ * recognized as its code and landed; and the bad landing of a back full-full (thesis figure 5.13),
+ * a file of its own: recognized as bFF, and a crash (tests/sports/aerials/gallery.test.ts).
  */
 export const AERIALS_GALLERY_SLOTS: readonly {
   readonly file: string;
   readonly code: string;
-  readonly bad: null;
-}[] = ['bL', 'fT', 'fPP', 'bPP', 'fTT', 'bTT'].map((code) => ({
-  file: `${code.toLowerCase()}.json`,
-  code,
-  bad: null,
-}));
+  readonly bad: AerialsBadPart | null;
+}[] = [
+  ...['bL', 'fT', 'fPP', 'bPP', 'fTT', 'bTT'].map((code) => ({
+    file: `${code.toLowerCase()}.json`,
+    code,
+    bad: null,
+  })),
+  { file: 'bff-bad-landing.json', code: 'bFF', bad: 'landing' },
+];
 
 export const AERIALS_ENVIRONMENT_SCHEMA = record(
   {
@@ -88,6 +95,6 @@ export const AERIALS: SportDefinition<AerialsEnvironment, AerialsActionId> = {
     manifest: 'gallery.json',
     slots: AERIALS_GALLERY_SLOTS,
     // the jumps not authored yet: each leaves the list as its motion makes its code and lands
-    pending: THESIS_JUMPS.filter((code) => !AERIALS_GALLERY_SLOTS.some((s) => s.code === code)),
+    pending: THESIS_JUMPS.filter((code) => !AERIALS_GALLERY_SLOTS.some((s) => s.code === code && !s.bad)),
   },
 };

@@ -128,9 +128,9 @@ function PendingRow({ code, name }: { code: string; name: string }) {
   );
 }
 
-/** The sport's codes that have no motion in its manifest yet, in the sport's order. */
+/** The sport's codes that have no motion in its manifest yet (a bad one is not the code made), in the sport's order. */
 const unauthored = (sport: SportId, manifest: GalleryManifest): string[] =>
-  sportOf(sport).gallery.pending.filter((code) => !manifest.entries.some((e) => e.code === code));
+  sportOf(sport).gallery.pending.filter((code) => !manifest.entries.some((e) => e.code === code && !e.bad));
 
 export function GalleryPanel({ onClose }: { onClose: () => void }) {
   const { opener } = useMotions();

@@ -27,19 +27,36 @@ const LANDING_ERROR: Readonly<Record<string, number>> = {
 };
 
 describe('the aerials gallery', () => {
-  it.each(AERIALS_GALLERY_SLOTS)('$file is a $code that lands', (slot) => {
-    const doc = parseMotionJson(readFileSync(join(AERIALS.gallery.dir, slot.file), 'utf8'));
+  const reportOf = (file: string) => {
+    const doc = parseMotionJson(readFileSync(join(AERIALS.gallery.dir, file), 'utf8'));
     expect(doc.sport).toBe('aerials');
     const environment = doc.environment as AerialsEnvironment;
     const run = AERIALS_ENGINE.simulate(environment, doc.events);
-    const report = AERIALS_ENGINE.report(run.simulation.recording, environment, 0, 0);
+    const { recording } = run.simulation;
+    return { ...AERIALS_ENGINE.report(recording, environment, 0, 0), touchdown: recording.moments.touchdown };
+  };
+
+  it.each(AERIALS_GALLERY_SLOTS.filter((s) => !s.bad))('$file is a $code that lands', (slot) => {
+    const report = reportOf(slot.file);
     expect(report.code).toBe(slot.code);
     expect(report.landed, report.problem ?? '').toBe(true);
     expect(report.landingErrorDeg!).toBeCloseTo(LANDING_ERROR[slot.code], 1);
   });
 
-  it('lists every thesis jump either as a slot or as pending, never both', () => {
-    const slotted = AERIALS_GALLERY_SLOTS.map((s) => s.code);
+  it('the bad landing of a back full-full (thesis figure 5.13) flies a bFF and falls forward after its skis touch', () => {
+    expect(AERIALS_GALLERY_SLOTS.filter((s) => s.bad)).toEqual([
+      { file: 'bff-bad-landing.json', code: 'bFF', bad: 'landing' },
+    ]);
+    const report = reportOf('bff-bad-landing.json');
+    expect(report.code).toBe('bFF');
+    expect(report.landed).toBe(false);
+    expect(report.crash).toBe('fell forward');
+    // the skis took the snow first and stood some 0.5 s: a landing gone wrong, not a flight that never arrived
+    expect(report.crashAt! - report.touchdown!).toBeGreaterThan(0.4);
+  });
+
+  it('lists every thesis jump either as a good slot or as pending, never both', () => {
+    const slotted = AERIALS_GALLERY_SLOTS.filter((s) => !s.bad).map((s) => s.code);
     for (const code of THESIS_JUMPS)
       expect(slotted.includes(code) !== AERIALS.gallery.pending.includes(code), code).toBe(true);
   });
