@@ -67,8 +67,10 @@ describe('the aerials definition', () => {
     expect(AERIALS.environment.choices.map((c) => c.label)).toEqual(['small kicker', 'big kicker']);
     expect(AERIALS.environment.label({ kicker: 'big' })).toBe('big kicker');
     expect(AERIALS.words.athlete).toBe('skier');
-    // the twelve thesis jumps: those authored are slots (gallery.test.ts), the rest pending
-    expect(AERIALS.gallery.slots.length + AERIALS.gallery.pending.length).toBe(12);
+    // the twelve thesis jumps: those authored are good slots (gallery.test.ts), the rest pending;
+    // the bad bFF landing is a slot of its own
+    const good = AERIALS.gallery.slots.filter((s) => !s.bad);
+    expect(good.length + AERIALS.gallery.pending.length).toBe(12);
   });
 
   it('gives every action a target pose at the corners of its pad', () => {
