@@ -38,7 +38,10 @@ describe('author-jump CLI', () => {
     expect(actions.slice(0, 4)).toEqual(['start-small', 'crouch-arms-up', 'takeoff-forward', 'layout']);
     const end = actions.slice(4);
     expect(end).toContain('landing');
-    expect(end.every((a) => ['layout', 'twist', 'landing', 'finish'].includes(a)), end.join()).toBe(true);
+    expect(
+      end.every((a) => ['layout', 'twist', 'landing', 'finish'].includes(a)),
+      end.join(),
+    ).toBe(true);
   }, 120_000);
 
   it('says how to call it when an argument is missing', () => {
