@@ -4,13 +4,15 @@
  * overlap keepers (they only feed 'collide' / 'beginContact' events, and no listener exists), the
  * sleeping checks (sleep is off), the damping of bodies with zero damping (v * 1 is v), and the
  * narrowphase of shape pairs that cannot touch. That last filter is the one place where work is
- * skipped that cannon does: a shape pair is left out only when one shape is a box lying along the
- * world axes (the platform) and the other's world bounding box is further than SEPARATION_MARGIN
- * from it along some world axis. cannon's sphere-box and box-box tests then provably return no
- * contact (sphere-box needs the sphere within its radius of the box; box-box's separating-axis test
- * checks the axis-aligned box's face normals, the world axes, first), so the contacts, their order
- * and every number the solver sees are the same as cannon's; the trajectory hashes of every motion
- * file are unchanged (scratch/speed/hashes.ts).
+ * skipped that cannon does: a shape pair is left out only when one shape is a box and the other
+ * (a sphere or a box) is further than SEPARATION_MARGIN from it along one of the box's own axes:
+ * the world axes for a box lying along them (the platform), its turned axes otherwise (the aerials
+ * start bar across the in-run, whose box-box and sphere-box tests against the skier's shapes were
+ * a tenth of a whole jump's time while it stood in the gate). cannon's sphere-box and box-box
+ * tests then provably return no contact (sphere-box needs the sphere within its radius of the box;
+ * box-box's separating-axis test checks both boxes' face normals first and stops at the first that
+ * separates), so the contacts, their order and every number the solver sees are the same as
+ * cannon's; the trajectory hashes of every motion file are unchanged.
  */
 import {
   Body,
@@ -80,6 +82,9 @@ export class WorldStepper {
   private readonly xj = new Vec3();
   /** world half extents of the shape being tested against an axis-aligned box */
   private readonly extent = new Vec3();
+  /** a turned box's axes and the other box's, in world axes (rotationColumns: u0, u1, u2 of 3 each) */
+  private readonly boxAxes = new Float64Array(9);
+  private readonly shapeAxes = new Float64Array(9);
 
   /** called after the solve and the preStep event, just before the bodies are integrated */
   beforeIntegrate: (() => void) | null = null;
@@ -305,13 +310,58 @@ export class WorldStepper {
   }
 
   /**
-   * Whether a sphere or box and an axis-aligned box are further apart than SEPARATION_MARGIN along
-   * a world axis (then cannon's resolver finds no contact). Other shapes: false, never skipped.
+   * Whether a sphere or box and a box are further apart than SEPARATION_MARGIN along one of the
+   * box's own axes (then cannon's resolver finds no contact). Other shapes: false, never skipped.
    */
   private apart(si: Shape, xi: Vec3, qi: Quaternion, sj: Shape, xj: Vec3, qj: Quaternion): boolean {
-    if (sj instanceof Box && isAxisAligned(qj)) return this.apartFromAlignedBox(si, xi, qi, sj, xj);
-    if (si instanceof Box && isAxisAligned(qi)) return this.apartFromAlignedBox(sj, xj, qj, si, xi);
+    if (sj instanceof Box && this.apartFromBox(si, xi, qi, sj, xj, qj)) return true;
+    if (si instanceof Box && this.apartFromBox(sj, xj, qj, si, xi, qi)) return true;
     return false;
+  }
+
+  private apartFromBox(s: Shape, x: Vec3, q: Quaternion, box: Box, c: Vec3, qb: Quaternion): boolean {
+    return isAxisAligned(qb)
+      ? this.apartFromAlignedBox(s, x, q, box, c)
+      : this.apartFromTurnedBox(s, x, q, box, c, qb);
+  }
+
+  /**
+   * The same test along the axes of a turned box (the aerials start bar lies across the in-run's
+   * slope): cannon's sphere-box test needs the sphere's centre within its radius of the box's
+   * faces' planes, and its box-box test (convexConvex) tries each box's face normals as
+   * separating axes before anything else and finds no contact on the first that separates; here
+   * both shapes are projected on the box's axes u_k (its rotation's columns), the other shape's
+   * reach along u_k being its radius, or sum_j |u_k . v_j| h_j for a box of half extents h and
+   * axes v_j. The margin (1 um) dwarfs any rounding in either computation (~1e-14 m at these
+   * coordinates), so a pair skipped here is one cannon's test provably finds apart.
+   */
+  private apartFromTurnedBox(s: Shape, x: Vec3, q: Quaternion, box: Box, c: Vec3, qb: Quaternion): boolean {
+    const u = this.boxAxes;
+    rotationColumns(qb, u);
+    const dx = x.x - c.x;
+    const dy = x.y - c.y;
+    const dz = x.z - c.z;
+    const b = box.halfExtents;
+    let reach0: number;
+    let reach1: number;
+    let reach2: number;
+    if (s instanceof Sphere) {
+      reach0 = reach1 = reach2 = s.radius;
+    } else if (s instanceof Box) {
+      const v = this.shapeAxes;
+      rotationColumns(q, v);
+      const h = s.halfExtents;
+      reach0 = reachAlong(u, 0, v, h);
+      reach1 = reachAlong(u, 3, v, h);
+      reach2 = reachAlong(u, 6, v, h);
+    } else {
+      return false;
+    }
+    return (
+      Math.abs(u[0] * dx + u[1] * dy + u[2] * dz) > reach0 + b.x + SEPARATION_MARGIN ||
+      Math.abs(u[3] * dx + u[4] * dy + u[5] * dz) > reach1 + b.y + SEPARATION_MARGIN ||
+      Math.abs(u[6] * dx + u[7] * dy + u[8] * dz) > reach2 + b.z + SEPARATION_MARGIN
+    );
   }
 
   private apartFromAlignedBox(s: Shape, x: Vec3, q: Quaternion, box: Box, c: Vec3): boolean {
@@ -346,6 +396,32 @@ export class WorldStepper {
       Math.abs(x.z - c.z) > e.z + b.z + SEPARATION_MARGIN
     );
   }
+}
+
+/** The columns of q's rotation matrix (the world directions of its x, y and z axes), 3 numbers each, into out. */
+function rotationColumns(q: Quaternion, out: Float64Array): void {
+  const { x: qx, y: qy, z: qz, w: qw } = q;
+  out[0] = 1 - 2 * (qy * qy + qz * qz);
+  out[1] = 2 * (qx * qy + qw * qz);
+  out[2] = 2 * (qx * qz - qw * qy);
+  out[3] = 2 * (qx * qy - qw * qz);
+  out[4] = 1 - 2 * (qx * qx + qz * qz);
+  out[5] = 2 * (qy * qz + qw * qx);
+  out[6] = 2 * (qx * qz + qw * qy);
+  out[7] = 2 * (qy * qz - qw * qx);
+  out[8] = 1 - 2 * (qx * qx + qy * qy);
+}
+
+/** How far a box of half extents h and axes v (rotationColumns) reaches along the unit axis u[k..k+2]. */
+function reachAlong(u: Float64Array, k: number, v: Float64Array, h: Vec3): number {
+  const ux = u[k];
+  const uy = u[k + 1];
+  const uz = u[k + 2];
+  return (
+    Math.abs(ux * v[0] + uy * v[1] + uz * v[2]) * h.x +
+    Math.abs(ux * v[3] + uy * v[4] + uz * v[5]) * h.y +
+    Math.abs(ux * v[6] + uy * v[7] + uz * v[8]) * h.z
+  );
 }
 
 /** The identity rotation (either sign of w): a box's faces are then the world axes exactly. */
