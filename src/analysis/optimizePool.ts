@@ -72,9 +72,16 @@ export function serveOptimizer(post: (message: FromOptimizer) => void): (message
   };
 }
 
-/** The app's pool size: every core but one (the page's own), at least one worker. */
-export const poolSizeFor = (hardwareConcurrency: number | undefined): number =>
-  Math.max(1, Math.floor(hardwareConcurrency ?? 2) - 1);
+/**
+ * The app's pool size: every core but one (the page's own), and both cores of a 2-core machine:
+ * while the optimizer runs the page only shows its progress and the simulation worker waits, so
+ * one worker there left a core idle (bL's 21-sample landing optimization took about as long as on
+ * one thread). One worker on a single core.
+ */
+export const poolSizeFor = (hardwareConcurrency: number | undefined): number => {
+  const cores = Math.max(1, Math.floor(hardwareConcurrency ?? 2));
+  return cores === 1 ? 1 : Math.max(2, cores - 1);
+};
 
 export interface OptimizeProgress {
   phase: 'sampling' | 'refining';

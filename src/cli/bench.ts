@@ -4,8 +4,9 @@
  * the skier: the gallery's bL and fPP, each a whole jump from the start gate to the out-run. Each is
  * warmed up (V8 needs a few simulated seconds to optimise), then run several times; the median is
  * printed beside the thesis's figure (ODE on a 2004 Pentium 4). Then the wall time of a 21-sample
- * timing optimization of a 5 m dive's last event (101A and 105B), on one thread and on a pool of
- * worker threads, against the goal of 1.5 s, with the machine's load at the time (the wall times
+ * timing optimization of a 5 m dive's last event (101A and 105B) and of bL's landing, on one thread
+ * and on the pool of worker threads the app would run on this machine (poolSizeFor), against the
+ * goal of 1.5 s, with the machine's load at the time (the wall times
  * are only as quiet as the machine: with other programs running, the kernel's per-session CPU
  * shares can give the whole process one core's share or less, threads or not), and the same pool
  * replayed on dedicated cores from each simulation's CPU time. The last line is one JSON object.
@@ -104,12 +105,13 @@ for (const c of JUMPS) {
   );
 }
 
-// The thesis's timing optimization: 21 samples of a 5 m dive's last event, first on one thread,
-// then on the worker_threads pool. The app's pool has every core but one (the page keeps one);
-// on a 2-core machine that is a single worker, no faster than one thread, so the bench uses one
-// worker per core (os.availableParallelism()), as a page with spare cores would.
+// The thesis's timing optimization: 21 samples of a 5 m dive's last event, and the thesis's landing
+// optimization of a jump's last event (bL's landing), first on one thread, then on the worker_threads
+// pool the app would run here (poolSizeFor: every core but the page's, and both cores of a 2-core
+// machine, where the page only shows the progress while the workers simulate).
 const OPTIMIZE_RUNS = 5;
-const workers = availableParallelism();
+const cores = availableParallelism();
+const workers = poolSizeFor(cores);
 const optimizeCases = ['101a.json', '105b.json'].map((file) => {
   const doc = motion(file);
   return { file, setting: settingOf(doc), events: doc.events, last: doc.events.length - 1 };
@@ -122,8 +124,9 @@ const landingCase = {
   events: landing.events,
   last: landing.events.length - 1,
 };
+const allCases = [...optimizeCases, landingCase];
 const oneThread: Record<string, number> = {};
-for (const c of [...optimizeCases, landingCase]) {
+for (const c of allCases) {
   optimizeEvent(c.setting, c.events, c.last, 't', { samples: 21 }); // warm-up
   oneThread[c.file] = median(
     Array.from({ length: 3 }, () => {
@@ -139,9 +142,9 @@ pool.warm();
 const onPool: Record<string, number> = {};
 const simulations: Record<string, number> = {};
 try {
-  for (const c of optimizeCases) {
+  for (const c of allCases) {
     // warm: the threads started and their code optimised by one run; each timed run is a new job,
-    // so every worker still simulates its own saved state before the event
+    // so every worker still simulates its own saved state before the event, as the app's do
     await pool.run(c.setting, c.events, c.last, 't', { samples: 21 });
     const walls: number[] = [];
     for (let k = 0; k < OPTIMIZE_RUNS; k++) {
@@ -159,7 +162,7 @@ try {
 // The same pool on dedicated cores: replayed in virtual time with each simulation's measured CPU
 // time (src/worker/optimizerVirtual.ts), the machine's other programs left out of the figure.
 const replayed: Record<string, number> = {};
-for (const c of optimizeCases) {
+for (const c of allCases) {
   await virtualPoolRun(workers, c.setting, c.events, c.last, 't', { samples: 21 }); // warm-up
   const runs: number[] = [];
   for (let k = 0; k < 3; k++)
@@ -169,25 +172,20 @@ for (const c of optimizeCases) {
 
 const GOAL = 1.5;
 const load = loadavg()[0];
+const met = (s: number) => (s <= GOAL ? 'met' : 'not met');
 console.log(
-  `\n21-sample timing optimization of a 5 m dive's and a jump's last event (median wall s; goal ${GOAL} s; 1-min load ${load.toFixed(1)} on ${workers} cores):`,
+  `\n21-sample timing optimization of a 5 m dive's and a jump's last event (median wall s; goal ${GOAL} s; 1-min load ${load.toFixed(1)} on ${cores} cores):`,
 );
 console.log(
-  `| dive | one thread | pool of ${workers} worker threads (warm) | goal | the pool on ${workers} dedicated cores (CPU-time replay) | goal |`,
+  `| motion (metric) | one thread | the app's pool: ${workers} worker thread${workers === 1 ? '' : 's'} (warm) | goal | the pool on ${workers} dedicated core${workers === 1 ? '' : 's'} (CPU-time replay) | goal |`,
 );
 console.log(`|---|---|---|---|---|---|`);
-console.log(
-  `| aerials bL (landing cost) | ${oneThread[landingCase.file].toFixed(2)} | | ${oneThread[landingCase.file] <= GOAL ? 'met' : 'not met'} (one thread) | | |`,
-);
-for (const c of optimizeCases)
+for (const c of allCases)
   console.log(
-    `| ${c.file} | ${oneThread[c.file].toFixed(2)} | ${onPool[c.file].toFixed(2)} (${simulations[c.file]} simulations) | ${onPool[c.file] <= GOAL ? 'met' : 'not met'} | ${replayed[c.file].toFixed(2)} | ${replayed[c.file] <= GOAL ? 'met' : 'not met'} |`,
+    `| ${c === landingCase ? 'aerials bL (landing cost)' : `${c.file} (entry cost)`} | ${oneThread[c.file].toFixed(2)} | ${onPool[c.file].toFixed(2)} (${simulations[c.file]} simulations) | ${met(onPool[c.file])} | ${replayed[c.file].toFixed(2)} | ${met(replayed[c.file])} |`,
   );
-console.log(
-  `(the app's own pool here would be ${poolSizeFor(workers)} worker${poolSizeFor(workers) === 1 ? ', about the one-thread figure' : 's'}: every core but the page's)`,
-);
-const worst = Math.max(...optimizeCases.map((c) => onPool[c.file]));
-const worstReplayed = Math.max(...optimizeCases.map((c) => replayed[c.file]));
+const worst = Math.max(...allCases.map((c) => onPool[c.file]));
+const worstReplayed = Math.max(...allCases.map((c) => replayed[c.file]));
 console.log(
   JSON.stringify({
     diving: Number((totalSimulated / totalWall).toFixed(2)),
@@ -202,6 +200,10 @@ console.log(
       replayed['105b.json'].toFixed(3),
     ),
     'optimize aerials bL 21 samples (s, one thread)': Number(oneThread[landingCase.file].toFixed(3)),
+    [`optimize aerials bL 21 samples (s, ${workers} workers)`]: Number(onPool[landingCase.file].toFixed(3)),
+    [`optimize aerials bL 21 samples (s, ${workers} dedicated cores, replay)`]: Number(
+      replayed[landingCase.file].toFixed(3),
+    ),
     'optimize goal met (wall, this load)': worst <= GOAL,
     'optimize goal met (dedicated cores)': worstReplayed <= GOAL,
     load: Number(load.toFixed(2)),

@@ -1,7 +1,7 @@
 /**
  * The optimizer pool in the browser: each worker a module Web Worker (optimizer.worker.ts), as
- * many as the machine has cores but one (the page's), at least one. One pool for the page, its
- * workers started at the first run and kept for the next ones.
+ * many as the machine has cores but one (the page's), and two on a 2-core machine (poolSizeFor).
+ * One pool for the page, its workers started at the first run and kept for the next ones.
  */
 import { OptimizerPool, poolSizeFor, type FromOptimizer, type OptimizerPort } from '../analysis/optimizePool';
 

@@ -66,11 +66,12 @@ class FakePort implements OptimizerPort {
 const withoutPoolFields = ({ simulations: _s, workers: _w, ...rest }: PoolResult) => rest;
 
 describe('the optimizer pool', () => {
-  it('uses every core but one, at least one worker', () => {
+  it('uses every core but one, both of two cores, one worker on one core', () => {
     expect(poolSizeFor(8)).toBe(7);
-    expect(poolSizeFor(2)).toBe(1);
+    expect(poolSizeFor(3)).toBe(2);
+    expect(poolSizeFor(2)).toBe(2);
     expect(poolSizeFor(1)).toBe(1);
-    expect(poolSizeFor(undefined)).toBe(1);
+    expect(poolSizeFor(undefined)).toBe(2);
   });
 
   it('looks ahead at the points golden-section search may ask for next, both outcomes', () => {

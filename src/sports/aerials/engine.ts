@@ -43,10 +43,18 @@ const endStepFor = (events: readonly EngineEvent[], until?: number): number =>
 const asSkier = (simulation: SportSimulation): AerialsSimulation =>
   simulation as unknown as AerialsSimulation;
 
-/** One recorded frame past the end of the landing area, or the jump over: the landing is measured. */
+/**
+ * The landing's cost is known: one recorded frame past the end of the landing area, the jump over,
+ * or a crash. A part other than the skis on the snow before the end of the landing area makes the
+ * jump a crash (analysis.ts firstOtherTouch), whose cost is the metric's worst whatever follows, so
+ * an optimizer's sample stops there instead of simulating the fall (CRASH_MARGIN) or the rest of
+ * the landing area: of bL's landing event's 22 samples (the present time and 21), 16 crashed.
+ */
 const landingMeasured = (simulation: SportSimulation): boolean => {
   const s = asSkier(simulation);
   const end = s.moments.landingAreaEnd;
+  const crashed = s.crashedAt;
+  if (crashed !== null && (end === null || crashed <= end)) return true;
   return s.finished || (end !== null && s.time >= end + s.recording.frameInterval);
 };
 
