@@ -41,12 +41,26 @@ export class SpinState {
 }
 
 const b = new Float64Array(3);
+/**
+ * solveSpin's arguments: I x y z, s x y z, h. Numbers passed to a function V8 does not inline are
+ * boxed, each a heap allocation (7 per call, 26 calls a step for 13 bodies); a typed array holds
+ * them unboxed.
+ */
+const spin = new Float64Array(7);
 
 /**
- * Solves I b = cay(-h (s + b) / 2) M for b (body coordinates), M = I s, starting from s; leaves b in
- * `b`. cay(-a) v = v + k (-a x v + a x (a x v)), k = 2 / (1 + |a|^2), a = h (s + b) / 4.
+ * Solves I b = cay(-h (s + b) / 2) M for b (body coordinates), M = I s, starting from s, with I, s
+ * and h from `spin`; leaves b in `b`. cay(-a) v = v + k (-a x v + a x (a x v)), k = 2 / (1 + |a|^2),
+ * a = h (s + b) / 4.
  */
-function solveSpin(Ix: number, Iy: number, Iz: number, sx: number, sy: number, sz: number, h: number): void {
+function solveSpin(): void {
+  const Ix = spin[0],
+    Iy = spin[1],
+    Iz = spin[2],
+    sx = spin[3],
+    sy = spin[4],
+    sz = spin[5],
+    h = spin[6];
   const Mx = Ix * sx,
     My = Iy * sy,
     Mz = Iz * sz;
@@ -103,11 +117,23 @@ function solveSpin(Ix: number, Iy: number, Iz: number, sx: number, sy: number, s
   b[2] = bz;
 }
 
+/** solveSpin's arguments into `spin` (small enough to be inlined: its numbers stay unboxed). */
+function setSpin(I: Vec3, sx: number, sy: number, sz: number, h: number): void {
+  spin[0] = I.x;
+  spin[1] = I.y;
+  spin[2] = I.z;
+  spin[3] = sx;
+  spin[4] = sy;
+  spin[5] = sz;
+  spin[6] = h;
+}
+
 /** Before the solve: the body is given the torque-free step's midpoint velocity (file comment). */
 export function predictSpin(body: Body, h: number, state: SpinState, index: number): void {
   const I = body.inertia;
   body.quaternion.conjugate(qInv).vmult(body.angularVelocity, wb);
-  solveSpin(I.x, I.y, I.z, wb.x, wb.y, wb.z, h);
+  setSpin(I, wb.x, wb.y, wb.z, h);
+  solveSpin();
   const v = state.v;
   const o = 6 * index;
   v[o] = wb.x;
@@ -135,7 +161,8 @@ export function conserveSpin(body: Body, h: number, state: SpinState, index: num
   const sx = v[o] + wb.x - v[o + 3] + (h * tb.x) / I.x,
     sy = v[o + 1] + wb.y - v[o + 4] + (h * tb.y) / I.y,
     sz = v[o + 2] + wb.z - v[o + 5] + (h * tb.z) / I.z;
-  solveSpin(I.x, I.y, I.z, sx, sy, sz, h);
+  setSpin(I, sx, sy, sz, h);
+  solveSpin();
   v[o] = b[0];
   v[o + 1] = b[1];
   v[o + 2] = b[2];
