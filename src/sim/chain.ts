@@ -99,7 +99,8 @@ export class TerrainChain {
   heightAt(s: number): number {
     const piece = this.pieces[this.pieceAt(s)];
     if (piece.curvature === 0) {
-      const [ts, ty] = piece.startTangent;
+      const ts = piece.startTangent[0];
+      const ty = piece.startTangent[1];
       return piece.start[1] + ((s - piece.start[0]) * ty) / ts;
     }
     const r = 1 / Math.abs(piece.curvature);
@@ -125,6 +126,38 @@ export class TerrainChain {
    * written into `out`; false when no piece is that near.
    */
   closest(s: number, y: number, reach: number, out: SurfaceHit): boolean {
+    const q = this.query;
+    q[0] = s;
+    q[1] = y;
+    q[2] = reach;
+    return this.closestToQuery(out);
+  }
+
+  /**
+   * The query (s, y, a third number) of the methods below, for the contact code that asks them
+   * hundreds of times a step: numbers passed as arguments to a function V8 does not inline are
+   * boxed, a heap allocation each, and those in a typed array are not.
+   */
+  readonly query = new Float64Array(3);
+
+  /** Whether the query's point is at or above the surface: y >= heightAt(s). */
+  queryAtOrAbove(): boolean {
+    const q = this.query;
+    return q[1] >= this.heightAt(q[0]);
+  }
+
+  /** Whether the query's point is more than its third number above the surface: y - heightAt(s) > clearance. */
+  queryClearOf(): boolean {
+    const q = this.query;
+    return q[1] - this.heightAt(q[0]) > q[2];
+  }
+
+  /** closest(s, y, reach, out) with s, y and reach from the query. */
+  closestToQuery(out: SurfaceHit): boolean {
+    const q = this.query;
+    const s = q[0];
+    const y = q[1];
+    const reach = q[2];
     const p = this.pieces;
     let best = Infinity;
     let i = this.pieceAt(s - reach);
@@ -135,7 +168,8 @@ export class TerrainChain {
       let ns: number;
       let ny: number;
       if (piece.curvature === 0) {
-        const [ts, ty] = piece.startTangent;
+        const ts = piece.startTangent[0];
+        const ty = piece.startTangent[1];
         const u = Math.min(piece.length, Math.max(0, (s - piece.start[0]) * ts + (y - piece.start[1]) * ty));
         cs = piece.start[0] + u * ts;
         cy = piece.start[1] + u * ty;
@@ -144,7 +178,8 @@ export class TerrainChain {
         ny = ts;
       } else {
         const r = 1 / Math.abs(piece.curvature);
-        const [xs, xy] = piece.centre;
+        const xs = piece.centre[0];
+        const xy = piece.centre[1];
         let rs = s - xs;
         let ry = y - xy;
         const d = Math.sqrt(rs * rs + ry * ry);
@@ -170,7 +205,9 @@ export class TerrainChain {
           // beyond the span: the nearer end
           const da = (s - piece.start[0]) ** 2 + (y - piece.start[1]) ** 2;
           const db = (s - piece.end[0]) ** 2 + (y - piece.end[1]) ** 2;
-          [cs, cy] = da <= db ? piece.start : piece.end;
+          const nearer = da <= db ? piece.start : piece.end;
+          cs = nearer[0];
+          cy = nearer[1];
           rs = (cs - xs) / r;
           ry = (cy - xy) / r;
         }

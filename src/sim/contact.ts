@@ -153,7 +153,12 @@ export class TerrainContact implements ContactSource {
       const t = this.tracked[b];
       const { body, points, reach, face, hits } = t;
       const c = body.position;
-      if (c.y - chain.heightAt(c.z) > SKIP_FACTOR * reach) continue;
+      // (the chain's queries take their numbers from chain.query: as arguments they were boxed)
+      const query = chain.query;
+      query[0] = c.z;
+      query[1] = c.y;
+      query[2] = SKIP_FACTOR * reach;
+      if (chain.queryClearOf()) continue;
       if (face) this.crestsOnFace(b, body, face, out, h);
       let first = -1;
       let last = -1;
@@ -164,9 +169,12 @@ export class TerrainContact implements ContactSource {
         hits[o] = 0;
         body.quaternion.vmult(points[k], w);
         w.vadd(c, w);
-        if (w.y >= chain.heightAt(w.z)) continue;
+        query[0] = w.z;
+        query[1] = w.y;
+        if (chain.queryAtOrAbove()) continue;
         // the closest point among the pieces near enough: inside the terrain by at most the reach
-        if (!chain.closest(w.z, w.y, reach + 1, hit) || hit.distance >= 0) continue;
+        query[2] = reach + 1;
+        if (!chain.closestToQuery(hit) || hit.distance >= 0) continue;
         hits[o] = -hit.distance;
         hits[o + 1] = hit.piece;
         hits[o + 2] = hit.s;
