@@ -134,15 +134,30 @@ export class FlatGSSolver extends Solver {
       const fa = 6 * slotA[i];
       const fb = 6 * slotB[i];
       const ctor = c.constructor;
-      // (each writes B into rows[r + BS] itself: a returned double would be boxed on the heap)
+      // (each writes B into rows[r + BS] itself: a returned double would be boxed on the heap).
+      // eps and the bounds are read once per class, each at a site of its own: one site that saw
+      // every class's map, where a bound is a small integer in some (a hard row's 1e9) and a
+      // double in others, boxed every double it read to merge the two (95 MB over a bL and an
+      // fPP jump, 4 kB a step).
       if (ctor === ContactEquation) {
-        contactB(c as unknown as ContactEquation, rows, r, F, fa, fb, h);
+        const e = c as unknown as ContactEquation;
+        contactB(e, rows, r, F, fa, fb, h);
+        spook(rows, r, e.eps, e.minForce, e.maxForce);
       } else if (ctor === FrictionEquation) {
-        frictionB(c as unknown as FrictionEquation, rows, r, F, fa, fb, h);
-      } else if (ctor === AngularRow || ctor === PointRow) {
-        rowB(c as unknown as AngularRow | PointRow, rows, r, F, fa, fb, h);
+        const e = c as unknown as FrictionEquation;
+        frictionB(e, rows, r, F, fa, fb, h);
+        spook(rows, r, e.eps, e.minForce, e.maxForce);
+      } else if (ctor === AngularRow) {
+        const e = c as unknown as AngularRow;
+        rowB(e, rows, r, F, fa, fb, h);
+        spook(rows, r, e.eps, e.minForce, e.maxForce);
+      } else if (ctor === PointRow) {
+        const e = c as unknown as PointRow;
+        rowB(e, rows, r, F, fa, fb, h);
+        spook(rows, r, e.eps, e.minForce, e.maxForce);
       } else {
         rows[r + BS] = c.computeB(h);
+        spook(rows, r, c.eps, c.minForce, c.maxForce);
         const GA = c.jacobianElementA;
         const GB = c.jacobianElementB;
         copy3(rows, r + SA, GA.spatial.x, GA.spatial.y, GA.spatial.z);
@@ -163,12 +178,9 @@ export class FlatGSSolver extends Solver {
         rows[r + IB] * rows[r + RB] +
         rows[r + IB + 1] * rows[r + RB + 1] +
         rows[r + IB + 2] * rows[r + RB + 2];
-      rows[r + INVC] = 1.0 / (C + c.eps);
+      rows[r + INVC] = 1.0 / (C + rows[r + EPS]);
       rows[r + MA] = bi.invMassSolve;
       rows[r + MB] = bj.invMassSolve;
-      rows[r + EPS] = c.eps;
-      rows[r + MIN] = c.minForce;
-      rows[r + MAX] = c.maxForce;
       kinds[i] = extras.length === 0 ? rowKind(rows, r) : GENERAL;
       slotA[i] *= 6;
       slotB[i] *= 6;
@@ -524,6 +536,13 @@ function clamp(deltalambda: number, lambdaj: number, min: number, max: number): 
   if (lambdaj + deltalambda < min) return min - lambdaj;
   if (lambdaj + deltalambda > max) return max - lambdaj;
   return deltalambda;
+}
+
+/** An equation's eps and impulse bounds into its row (small: inlined, its numbers stay unboxed). */
+function spook(rows: Float64Array, r: number, eps: number, min: number, max: number): void {
+  rows[r + EPS] = eps;
+  rows[r + MIN] = min;
+  rows[r + MAX] = max;
 }
 
 function copy3(out: Float64Array, o: number, x: number, y: number, z: number): void {
