@@ -141,9 +141,15 @@ export class PoseController {
 
   beforeStep(time: number): void {
     const dofs = this.character.dofs;
+    // target(i, time) and targetRate(i, time) of every dof, their cosine and sine taken once a
+    // step rather than once a dof (the same numbers: each dof's own arithmetic is unchanged)
+    const s = this.progress(time);
+    const ease = 0.5 - 0.5 * cos(Math.PI * s);
+    const moving = !(s <= 0 || s >= 1);
+    const wave = moving ? sin(Math.PI * s) : 0;
     for (let i = 0; i < dofs.length; i++) {
       const dof = dofs[i];
-      const target = this.target(i, time) + this.offsets[i];
+      const target = this.from[i] + (this.to[i] - this.from[i]) * ease + this.offsets[i];
       const row = dof.joint.pdRows[dof.index];
       dof.joint.targets[dof.index] = dof.sign * target;
       if (this.effort[i] > 0) {
@@ -157,7 +163,8 @@ export class PoseController {
         const rate = Math.max(-dof.maxSpeed, Math.min(dof.maxSpeed, APPROACH * toGo));
         row.targetRate = dof.sign * rate;
       } else {
-        row.targetRate = dof.sign * this.targetRate(i, time);
+        const rate = moving ? ((this.to[i] - this.from[i]) * 0.5 * Math.PI * wave) / this.duration : 0;
+        row.targetRate = dof.sign * rate;
       }
     }
   }
