@@ -11,6 +11,7 @@
  * from first water contact to the upper body under water (rad^2), E the body's angle from vertical.
  */
 import { STEP } from '../sim/world';
+import { STATE_STRIDE } from '../sim/recording';
 import { MAX_MOTION_SECONDS } from '../motion/document';
 import { stepOf } from '../sports/runEvents';
 import { NO_ENTRY_COST, ENTRY_WINDOW_TOLERANCE } from '../sports/diving/engine';
@@ -63,12 +64,30 @@ export function motionCost(sim: SportSimulation, setting: SportSetting): number 
   return engineOf(setting.sport).metric.cost(sim.recording, setting.environment);
 }
 
-/** Evaluates the cost of events[index] at other values, all from one saved state. */
+/**
+ * A state a time sample passed on its way to its event: the simulation just before the event's
+ * step, with nothing of the event in it yet (the motion runs alike up to there whatever the event's
+ * time), and the frames recorded since the saved state, which a later sample may overwrite.
+ */
+interface Waypoint {
+  readonly snapshot: { readonly step: number };
+  /** the recorded states and contact sums from the saved state's frame up to the waypoint's */
+  readonly states: Float64Array;
+  readonly contacts: Float64Array | null;
+}
+
+/**
+ * Evaluates the cost of events[index] at other values, all from one saved state. A time sample
+ * starts from the latest state an earlier sample passed before its own time (a Waypoint), not
+ * from the saved state: up to its event it would only simulate again what that sample did.
+ */
 export class EventEvaluator {
   private readonly base: SportSimulation;
   private readonly start: { readonly step: number };
   private readonly engine: SportEngine;
   private readonly memo = new Map<number, number>();
+  /** by step, for time samples */
+  private readonly waypoints = new Map<number, Waypoint>();
   evaluations = 0;
 
   constructor(
@@ -102,13 +121,59 @@ export class EventEvaluator {
     const known = this.memo.get(key);
     if (known !== undefined) return known;
     const events = this.withValue(this.parameter === 't' ? key * STEP : value);
-    this.base.restore(this.start);
+    const from = this.parameter === 't' ? this.waypointBefore(key) : null;
+    if (from) this.resume(from);
+    else this.base.restore(this.start);
     // to the end of the metric's window (diving: the entry measured), not to the end of the motion
-    this.engine.runFrom(this.base, events, this.index, [], 'measured');
+    const snapshots: { readonly step: number }[] = [];
+    this.engine.runFrom(this.base, events, this.index, snapshots, 'measured');
     const cost = this.engine.metric.cost(this.base.recording, this.setting.environment);
+    const before = snapshots[this.index];
+    if (this.parameter === 't' && before !== undefined && before.step === key) this.keep(before);
     this.memo.set(key, cost);
     this.evaluations++;
     return cost;
+  }
+
+  /** The waypoint latest at or before `step`, or null. */
+  private waypointBefore(step: number): Waypoint | null {
+    let best: Waypoint | null = null;
+    for (const w of this.waypoints.values())
+      if (w.snapshot.step <= step && (best === null || w.snapshot.step > best.snapshot.step)) best = w;
+    return best;
+  }
+
+  /** Frames recorded up to a step (frame 0 at the start, one every frameSteps steps). */
+  private framesAt(step: number): { states: number; contacts: number } {
+    const frameSteps = Math.round(this.base.recording.frameInterval / STEP);
+    // states: the frames recorded after `step` steps; contacts: those complete (the one in
+    // progress is in the snapshot)
+    return { states: Math.floor(step / frameSteps) + 1, contacts: Math.ceil(step / frameSteps) };
+  }
+
+  /** Keeps the state just before this sample's event, and the frames recorded since the saved state. */
+  private keep(snapshot: { readonly step: number }): void {
+    const rec = this.base.recording;
+    const size = rec.bodies.length * STATE_STRIDE;
+    const from = this.framesAt(this.start.step);
+    const to = this.framesAt(snapshot.step);
+    const c = rec.contacts;
+    this.waypoints.set(snapshot.step, {
+      snapshot,
+      states: rec.states.slice(from.states * size, to.states * size),
+      contacts: c ? c.data.slice(from.contacts * c.stride, to.contacts * c.stride) : null,
+    });
+  }
+
+  /** Back to a waypoint: its frames since the saved state, then its state. */
+  private resume(w: Waypoint): void {
+    const rec = this.base.recording;
+    const size = rec.bodies.length * STATE_STRIDE;
+    const from = this.framesAt(this.start.step);
+    rec.states.set(w.states, from.states * size);
+    const c = rec.contacts;
+    if (c && w.contacts) c.data.set(w.contacts, from.contacts * c.stride);
+    this.base.restore(w.snapshot);
   }
 }
 
