@@ -4,7 +4,8 @@
  *   __ap.stepTo(t)  pauses the dive and advances it to simulated time t (s), exactly, resolving
  *                   with the live numbers there; a press on a pad then applies at t;
  *   __ap.state()    the store's current state; __ap.offline() the offline refinement's.
- *   __ap.takes()    the previous and current takes; __ap.ghost() the previous take's ghost as drawn;
+ *   __ap.takes()    the previous and current takes; __ap.ghost() the previous take's ghost as drawn,
+ *                   __ap.ghostLink(name) one of its links beside the athlete's;
  *   __ap.framesDrawn()  frames the 3D view has drawn (drawing on demand: none while nothing moves);
  *   __ap.diverHeightInView()  the diver's height on screen, as a fraction of the view's;
  *   __ap.gamepad()  the gamepad's state: which is connected, the pad in focus, its points and glyphs.
@@ -17,7 +18,7 @@ import type { OfflineRefiner } from './offlineRefiner';
 import type { OfflineState } from '../state/offlineStore';
 import type { MotionOpener } from './motionOpener';
 import { Box3, Vector3 } from 'three';
-import { ghostProbe, type GhostProbe } from '../view/ghost';
+import { ghostLinkProbe, ghostProbe, type GhostLinkProbe, type GhostProbe } from '../view/ghost';
 import type { DiveRenderLoop } from './renderLoop';
 import type { TakesState } from '../state/previousTake';
 import type { FirstDiveGuide } from './help/guide';
@@ -40,6 +41,8 @@ export interface TestHook {
   takes(): TakesState;
   /** the ghost of the previous take and the diver as drawn, null before the 3D view is built */
   ghost(): GhostProbe | null;
+  /** one link of the ghost and of the athlete as drawn, by the character's link name */
+  ghostLink(name: string): GhostLinkProbe | null;
   /** the guided first dive and the "try this" presets */
   readonly guide: FirstDiveGuide;
   /** frames the 3D view has drawn since it was built */
@@ -121,6 +124,10 @@ export function installTestHook(
       // the mounted view is the render loop (the driver types it by its time only)
       const view = driver.view as DiveRenderLoop | null;
       return view ? ghostProbe(view.scene.scene) : null;
+    },
+    ghostLink(name) {
+      const view = driver.view as DiveRenderLoop | null;
+      return view ? ghostLinkProbe(view.scene.scene, name) : null;
     },
   };
   const off = driver.store.subscribe((s) => {

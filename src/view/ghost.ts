@@ -162,3 +162,28 @@ export function ghostProbe(scene: Object3D): GhostProbe {
     opacity: mesh?.material?.opacity ?? null,
   };
 }
+
+/** One link of the ghost and of the athlete as drawn: where each is (world frame, m) and whether it is shown. */
+export interface GhostLinkProbe {
+  readonly ghost: readonly number[] | null;
+  readonly athlete: readonly number[] | null;
+  readonly ghostVisible: boolean;
+  readonly athleteVisible: boolean;
+}
+
+const shown = (o: Object3D | undefined): boolean => {
+  for (let p: Object3D | null | undefined = o; p; p = p.parent) if (!p.visible) return false;
+  return !!o;
+};
+
+/** A link of the ghost and the athlete by its name (the character's own: "pelvis", "skiL"). */
+export function ghostLinkProbe(scene: Object3D, name: string): GhostLinkProbe {
+  const ghost = scene.getObjectByName(GHOST_NAME)?.getObjectByName(name);
+  const athlete = scene.getObjectByName('diver')?.getObjectByName(name);
+  return {
+    ghost: worldPose(ghost).position,
+    athlete: worldPose(athlete).position,
+    ghostVisible: shown(ghost),
+    athleteVisible: shown(athlete),
+  };
+}
