@@ -1,11 +1,13 @@
 /**
- * Coaching on the result card: a hint a novice can act on for the failure the report names, and,
- * once the coaching worker has simulated a few candidate edits (never on this thread), the one
- * change most likely to help, in words and as a button that makes that edit and resimulates.
+ * Coaching on the result card, for any sport: a hint for what the report says (its sport's coach,
+ * src/sports/coaches.ts), and, once the coaching worker has simulated a few candidate edits
+ * (never on this thread), the one change most likely to help, in words and as a button that
+ * makes that edit and resimulates.
  */
 import { useEffect, useState } from 'react';
-import { failureKind, HINTS, type Advice } from '../analysis/coaching';
-import type { MotionReport } from '../analysis/report';
+import type { Advice } from '../analysis/coaching';
+import { coachOf } from '../sports/coaches';
+import type { SportReportOf } from '../sports/engines';
 import { sameEvents } from '../state/timelineEdits';
 import { CoachClient } from '../worker/coachClient';
 import { useOffline, useRefiner, useSession } from './driverContext';
@@ -15,15 +17,7 @@ const coach = new CoachClient();
 
 const capitalized = (s: string) => s.charAt(0).toUpperCase() + s.slice(1);
 
-/** The outcome the simulation gave the change, in the card's words. */
-function outcomeText(a: Advice): string {
-  const dive = a.after.valid
-    ? `a valid ${a.after.code ?? 'dive'}`
-    : `${a.after.code ?? 'no dive number'}, still not valid (${a.after.problem ?? 'see the card'})`;
-  return a.after.entrySummary ? `${dive}; ${a.after.entrySummary}` : dive;
-}
-
-export function Coaching({ report }: { report: MotionReport }) {
+export function Coaching({ report }: { report: SportReportOf }) {
   const refiner = useRefiner();
   const o = useOffline((s) => ({
     active: s.active,
@@ -32,8 +26,10 @@ export function Coaching({ report }: { report: MotionReport }) {
     present: s.history.present,
   }));
   const setting = useSession((s) => s.setting);
-  const ready = o.active && !o.resimulating && sameEvents(o.simulated, o.present);
-  const [found, setFound] = useState<{ for: MotionReport; advice: Advice | null } | null>(null);
+  // the report on the card is of the motion on the timeline (its sport is the session's)
+  const ready =
+    o.active && !o.resimulating && sameEvents(o.simulated, o.present) && setting.sport === report.sport;
+  const [found, setFound] = useState<{ for: SportReportOf; advice: Advice | null } | null>(null);
   const [applying, setApplying] = useState(false);
 
   useEffect(() => {
@@ -47,21 +43,18 @@ export function Coaching({ report }: { report: MotionReport }) {
     };
   }, [ready, setting, o.simulated, report]);
 
-  const kind = failureKind(report);
-  // the takeoff analysis's own hint names what happened at the platform
-  const hint =
-    kind === 'not-a-real-takeoff' && report.takeoff?.hint ? `Try: ${report.takeoff.hint}.` : HINTS[kind];
+  const hint = coachOf(report.sport).hint(report);
   const advice = found?.for === report ? found.advice : undefined;
   return (
     <div className="coaching" role="group" aria-label="coaching">
-      <p className="coach-hint" data-testid="coach-hint" data-kind={kind}>
-        {hint}
+      <p className="coach-hint" data-testid="coach-hint" data-kind={hint.kind}>
+        {hint.words}
       </p>
       {ready && advice === undefined && <p className="muted">Trying a few changes in the simulation…</p>}
       {advice && (
         <>
           <p className="coach-advice" data-testid="coach-advice">
-            The change most likely to help: {advice.words}. Simulated, it gives {outcomeText(advice)}.
+            The change most likely to help: {advice.words}. Simulated, it gives {advice.outcome}.
           </p>
           <button
             type="button"
@@ -78,7 +71,7 @@ export function Coaching({ report }: { report: MotionReport }) {
       )}
       {ready && advice === null && (
         <p className="muted" data-testid="coach-none">
-          None of the few changes the simulation tried does better than this dive.
+          None of the few changes the simulation tried does better than this.
         </p>
       )}
     </div>

@@ -1,10 +1,10 @@
 /**
  * The main thread's handle on the coaching worker (coach.worker.ts), started on the first request:
- * a newer request ends a worker still busy with an older one (its answer would be for a dive no
+ * a newer request ends a worker still busy with an older one (its answer would be for a motion no
  * longer on screen), whose promise then resolves with null.
  */
 import type { Advice } from '../analysis/coaching';
-import type { MotionReport } from '../analysis/report';
+import type { SportReportOf } from '../sports/engines';
 import type { MotionEventData } from './protocol';
 import type { SportSetting } from '../sports';
 
@@ -12,7 +12,7 @@ export interface ToCoach {
   readonly requestId: number;
   readonly setting: SportSetting;
   readonly events: MotionEventData[];
-  readonly report: MotionReport;
+  readonly report: SportReportOf;
 }
 
 export interface FromCoach {
@@ -25,7 +25,7 @@ export class CoachClient {
   private nextRequest = 1;
   private pending: { id: number; resolve: (a: Advice | null) => void } | null = null;
 
-  advise(setting: SportSetting, events: MotionEventData[], report: MotionReport): Promise<Advice | null> {
+  advise(setting: SportSetting, events: MotionEventData[], report: SportReportOf): Promise<Advice | null> {
     if (this.pending) this.cancel();
     const worker = (this.worker ??= this.start());
     const requestId = this.nextRequest++;

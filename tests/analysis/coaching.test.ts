@@ -1,18 +1,19 @@
 /**
- * Coaching: the failure kinds the recognizer names, a hint for each, candidate edits that are
+ * Diving's coaching (src/sports/diving/coaching.ts through src/analysis/coaching.ts): the failure kinds the recognizer names, a hint for each, candidate edits that are
  * timeline edits in the right direction, and the choice of the one change most likely to help
  * (only if it beats the dive as it is), with a real simulation for a shipped bad entry.
  */
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
+import { adviseWith } from '../../src/analysis/coaching';
 import {
-  adviseOn,
   candidates,
+  DIVING_COACH,
   failureKind,
   HINTS,
   outcomeScore,
   type FailureKind,
-} from '../../src/analysis/coaching';
+} from '../../src/sports/diving/coaching';
 import type { MotionReport } from '../../src/analysis/report';
 import type { MotionEventData } from '../../src/worker/protocol';
 import { motionOfSport, parseMotionJson } from '../../src/motion/document';
@@ -31,6 +32,7 @@ const EVENTS: MotionEventData[] = [
 /** A report with just what coaching reads. */
 const report = (r: Partial<MotionReport>): MotionReport =>
   ({
+    sport: 'diving',
     valid: false,
     problem: null,
     code: '101A',
@@ -101,11 +103,11 @@ describe('coaching', () => {
     // a fake simulation: the earlier the extension, the better, down to 1.22 s
     const simulate = (events: MotionEventData[]) =>
       report({ valid: true, entryVerdict: 'clean', entryCost: Math.abs(events[3].t - 1.22) + 0.01 });
-    const advice = adviseOn(EVENTS, now, simulate)!;
+    const advice = adviseWith(DIVING_COACH, EVENTS, now, simulate)!;
     expect(advice.words).toBe('extend 0.08 s earlier');
     expect(advice.after.entryCost).toBeCloseTo(0.01, 9);
     // nothing better: no advice
-    expect(adviseOn(EVENTS, now, () => report({ valid: true, entryCost: 0.5 }))).toBeNull();
+    expect(adviseWith(DIVING_COACH, EVENTS, now, () => report({ valid: true, entryCost: 0.5 }))).toBeNull();
     // a valid dive beats any invalid one, whatever their entries
     expect(outcomeScore(report({ valid: true, entryCost: 1 }), '101A')).toBeLessThan(
       outcomeScore(report({ problem: 'flat on the back', entryCost: 0 }), '101A'),
@@ -119,7 +121,7 @@ describe('coaching', () => {
     );
     const events = doc.events.map((e) => ({ ...e }));
     const before = divingReport(events);
-    const advice = adviseOn(events, before, (edited) => divingReport(edited));
+    const advice = adviseWith(DIVING_COACH, events, before, (edited) => divingReport(edited));
     if (advice === null) {
       // every candidate was tried and none beat it
       for (const c of candidates(events, before))

@@ -163,6 +163,15 @@ export interface JumpAnalysis {
   readonly landingCost: number | null;
   /** deg: its square root, the landing error RMS */
   readonly landingErrorDeg: number | null;
+  /**
+   * deg: at the first touch of the snow, the long axis's angle from the snow's normal in the
+   * site's side plane, + with the head downhill of the feet (the side a forward somersault comes
+   * round to): a forward jump with -40 arrived 40 deg short of square to the hill, a back jump
+   * with -40 40 deg past it
+   */
+  readonly touchdownPitchDeg: number | null;
+  /** deg: then, the long axis's tilt out of the side plane (+ towards +x, the skier's left) */
+  readonly touchdownRollDeg: number | null;
   readonly read: JumpRead | null;
 }
 
@@ -202,6 +211,8 @@ export function analyzeJump(
     heightAboveTable: null,
     landingCost: null,
     landingErrorDeg: null,
+    touchdownPitchDeg: null,
+    touchdownRollDeg: null,
   };
   const takeoffSpeedKmh = up === null ? null : norm(f.com(f.frameAt(up)).v) * 3.6;
   if (up === null || down === null) {
@@ -278,7 +289,24 @@ export function analyzeJump(
     takeoffSpeedKmh,
     landingCost: cost,
     landingErrorDeg: cost === null ? null : (Math.sqrt(cost) * 180) / Math.PI,
+    ...touchdownAngles(samples[0]),
     read,
+  };
+}
+
+/**
+ * deg: the long axis against the snow's normal at a landing sample, split into its angle in the
+ * side plane (+ head downhill) and its tilt out of it (+ towards +x).
+ */
+function touchdownAngles(s: LandingSample): { touchdownPitchDeg: number; touchdownRollDeg: number } {
+  const [ax, ay, az] = s.longAxis;
+  const [, ny, nz] = s.normal;
+  const up = ay * ny + az * nz;
+  const along = az * ny - ay * nz;
+  const length = Math.hypot(ax, ay, az);
+  return {
+    touchdownPitchDeg: (Math.atan2(along, up) * 180) / Math.PI,
+    touchdownRollDeg: length > 0 ? (Math.asin(ax / length) * 180) / Math.PI : 0,
   };
 }
 

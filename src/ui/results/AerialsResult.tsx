@@ -3,9 +3,11 @@
  * rule rather than the list, or why none is known), landed or the crash and why (what touched the
  * snow first, and when), air time, the centre of mass's height above the table, the landing error
  * (the thesis's landing metric as an RMS angle) and the take-off speed, from the report alone
- * (src/sports/aerials/engine.ts AerialsReport).
+ * (src/sports/aerials/engine.ts AerialsReport); then the coaching (what to try, and the one change
+ * most likely to help as a button).
  */
 import type { AerialsReport } from '../../sports/aerials/engine';
+import { Coaching } from '../Coaching';
 import { fixed, type ResultView } from './resultView';
 
 function ddText(report: AerialsReport): string {
@@ -63,6 +65,8 @@ export const AERIALS_RESULT: ResultView<AerialsReport> = {
   // the crash is told in the verdict line; a jump that never took off has only its problem
   faults: (report) =>
     report.problem && report.problemKind !== 'crash' ? [{ key: 'problem', words: report.problem }] : [],
+  // what an aerials coach says of it (src/sports/aerials/coaching.ts), and the change most likely to help
+  Advice: Coaching,
   outcome: (report) =>
     `${report.code ?? 'no jump code'}, ${report.landed ? 'landed' : (report.crash ?? 'not landed')}` +
     (report.landingErrorDeg === null ? '' : `, landing error ${report.landingErrorDeg.toFixed(1)}° RMS`),

@@ -1,0 +1,252 @@
+/**
+ * Freestyle aerials' coaching (src/sports/aerials/coaching.ts): the rotation at touchdown read in
+ * the somersault's own sense (a forward jump's head downhill of square is past it, a back jump's is
+ * short of it), the outcome named in that order (the air before the landing), hints in a coach's
+ * words with the analysis's numbers, candidate edits in the direction that fixes it, the score's
+ * order, and, simulated, the gallery's fT spoiled two ways: each advice is the change the
+ * simulation says lands it again.
+ */
+import { readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import { adviseWith } from '../../../src/analysis/coaching';
+import {
+  AERIALS_COACH,
+  aerialsCandidates,
+  aerialsHint,
+  aerialsKind,
+  aerialsScore,
+  pastSquare,
+  type AerialsCoachKind,
+} from '../../../src/sports/aerials/coaching';
+import type { AerialsReport } from '../../../src/sports/aerials/engine';
+import type { JumpRead } from '../../../src/sports/aerials/jumpRecognition';
+import type { EngineEvent } from '../../../src/sports/engine';
+import { motionOfSport, parseMotionJson } from '../../../src/motion/document';
+import { OfflineMotion } from '../../../src/worker/offline';
+import { COACHES } from '../../../src/sports/coaches';
+
+const read = (somersaultDegrees: number, position: 'T' | 'P' | 'L' = 'T', twistDegrees = 0): JumpRead => ({
+  somersaultDegrees,
+  twistDegrees,
+  somersaults: [{ position, halfTwists: 0, token: null }],
+  code: null,
+});
+
+/** A landed fT's report, with what the coach reads changed by `r`. */
+const report = (r: Partial<AerialsReport>): AerialsReport =>
+  ({
+    sport: 'aerials',
+    kicker: 'small',
+    code: 'fT',
+    name: 'front tuck',
+    landed: true,
+    crash: null,
+    crashAt: null,
+    problemKind: null,
+    problem: null,
+    airTime: 1.93,
+    heightAboveTable: 5.9,
+    takeoffSpeedKmh: 38.9,
+    landingCost: 0.0185,
+    landingErrorDeg: 7.8,
+    touchdownPitchDeg: -5,
+    touchdownRollDeg: 0,
+    read: read(388),
+    ...r,
+  }) as AerialsReport;
+
+const crash = (crash: AerialsReport['crash'], problem: string): Partial<AerialsReport> => ({
+  landed: false,
+  crash,
+  problemKind: 'crash',
+  problem,
+  landingCost: 0.05,
+});
+
+const EVENTS: EngineEvent[] = [
+  { t: 0, action: 'start-small', x: 0, y: 0.3 },
+  { t: 5.2, action: 'crouch-arms-up', x: 0, y: 0 },
+  { t: 5.6, action: 'takeoff-forward', x: 0.6, y: 0.8 },
+  { t: 6.28, action: 'tuck', x: 0, y: 0.26 },
+  { t: 7.96, action: 'landing', x: 0.72, y: 0.42 },
+];
+
+describe('aerials coaching', () => {
+  it('reads the rotation at touchdown in the somersault’s own sense', () => {
+    expect(pastSquare(report({ touchdownPitchDeg: -40 }))).toBe(-40);
+    // a back somersault coming round has its head downhill of square before it gets there
+    expect(pastSquare(report({ touchdownPitchDeg: 40, read: read(-330, 'L') }))).toBe(-40);
+    expect(pastSquare(report({ touchdownPitchDeg: -25, read: read(-400, 'L') }))).toBe(25);
+    // an upright jump: its lean, + forward
+    expect(pastSquare(report({ touchdownPitchDeg: -20, read: read(30, 'L') }))).toBe(-20);
+    expect(pastSquare(report({ airTime: null, touchdownPitchDeg: null, read: null }))).toBeNull();
+  });
+
+  it('names the outcome: the air before the landing', () => {
+    const cases: [Partial<AerialsReport>, AerialsCoachKind][] = [
+      [
+        { airTime: null, touchdownPitchDeg: null, read: null, landed: false, problemKind: 'no take-off' },
+        'no-takeoff',
+      ],
+      [
+        {
+          ...crash('fell forward', 'a crash before the take-off: fell forward at 3.10 s'),
+          airTime: null,
+          read: null,
+        },
+        'crash-before-takeoff',
+      ],
+      // short and past square, whatever touched the snow
+      [{ touchdownPitchDeg: -40 }, 'short'],
+      [
+        { ...crash('back-slap', 'back-slap: the trunk touched the snow at 8.10 s'), touchdownPitchDeg: -40 },
+        'short',
+      ],
+      [
+        {
+          ...crash('fell forward', 'fell forward: the head touched the snow at 8.1 s'),
+          touchdownPitchDeg: 30,
+        },
+        'over',
+      ],
+      [{ touchdownPitchDeg: 30, read: read(-330, 'L') }, 'short'],
+      [{ touchdownPitchDeg: -30, read: read(-400, 'L') }, 'over'],
+      [{ touchdownPitchDeg: -20, read: read(20, 'L') }, 'leaning-back'],
+      [{ touchdownPitchDeg: 20, read: read(20, 'L') }, 'leaning-forward'],
+      // square in the somersault, off in the twist or to the side
+      [{ touchdownPitchDeg: 5, read: read(380, 'L', 300) }, 'twisted'],
+      [
+        {
+          ...crash('fell on the side', 'fell on the side: the trunk touched the snow at 8.2 s'),
+          touchdownRollDeg: 20,
+        },
+        'twisted',
+      ],
+      // square, and still a crash: the landing itself
+      [
+        { ...crash('hand drag', 'hand drag: the hands touched the snow at 8.25 s'), touchdownPitchDeg: 9 },
+        'landing',
+      ],
+      [{ touchdownPitchDeg: -14 }, 'landed'],
+    ];
+    for (const [r, kind] of cases) expect([r, aerialsKind(report(r))]).toEqual([r, kind]);
+  });
+
+  it('says what a coach would, with the numbers the analysis measured', () => {
+    expect(aerialsHint(report({ touchdownPitchDeg: -40.4, read: read(353) })).words).toBe(
+      'You arrived 40° short of square to the hill at touchdown (353° of somersault, 1.93 s in the air from 38.9 km/h at the take-off): tuck earlier or tighter, or open for the landing later.',
+    );
+    const over = aerialsHint(
+      report({
+        ...crash('fell forward', 'fell forward: the head touched the snow at 8.31 s'),
+        touchdownPitchDeg: 26,
+        read: read(410, 'P'),
+      }),
+    );
+    expect(over.words).toBe(
+      'You arrived 26° past square to the hill at touchdown (410° of somersault, 1.93 s in the air from 38.9 km/h at the take-off), and the head touched the snow at 8.31 s (fell forward): open for the landing earlier, or pike later or looser.',
+    );
+    // a layout's rotation is set at the take-off: a back layout short of square arches more
+    expect(aerialsHint(report({ touchdownPitchDeg: 30, read: read(-330, 'L') })).words).toMatch(
+      /^You arrived 30° short of square .*: start more rotation at the take-off \(more arch on its pad\), or open for the landing later\.$/,
+    );
+    expect(
+      aerialsHint(
+        report({
+          ...crash('hand drag', 'hand drag: the hands touched the snow at 8.25 s'),
+          touchdownPitchDeg: 9,
+          read: read(402),
+        }),
+      ).words,
+    ).toMatch(
+      /^The rotation was right, 9° past square at touchdown .*a hand drag\): change when you stretch for the landing/,
+    );
+    expect(aerialsHint(report({ touchdownPitchDeg: 5, read: read(380, 'L', 300) })).words).toMatch(
+      /^You came down 60° short of a whole twist at touchdown/,
+    );
+    expect(aerialsHint(report({})).words).toMatch(
+      /^Landed: 7\.8° RMS from square to the hill through the landing area, 5° short of square at touchdown/,
+    );
+  });
+
+  it('tries the edits that fix what it named, each one timeline edit', () => {
+    const words = (r: Partial<AerialsReport>) => aerialsCandidates(EVENTS, report(r)).map((c) => c.words);
+    expect(words({ touchdownPitchDeg: -40 })).toEqual([
+      'tuck 0.05 s earlier',
+      'tuck 0.10 s earlier',
+      'tuck tighter and faster (tuck at x 0.00, y 0.01)',
+      'open for the landing 0.05 s later',
+      'open for the landing 0.10 s later',
+      'start more rotation at the take-off (takeoff forward at x 0.70, y 0.80)',
+    ]);
+    const over = aerialsCandidates(EVENTS, report({ touchdownPitchDeg: 30 }));
+    expect(over.map((c) => c.words).slice(0, 4)).toEqual([
+      'open for the landing 0.05 s earlier',
+      'open for the landing 0.10 s earlier',
+      'tuck 0.05 s later',
+      'tuck 0.10 s later',
+    ]);
+    expect(over[1].events[4].t).toBeCloseTo(7.86, 9);
+    expect(over[1].events.filter((e, i) => e !== EVENTS[i])).toHaveLength(1);
+    // a back jump past square: less arch is a larger x
+    const back = aerialsCandidates(EVENTS, report({ touchdownPitchDeg: -30, read: read(-400, 'L') }));
+    expect(back.find((c) => c.words.startsWith('start less rotation'))!.events[2].x).toBeCloseTo(0.7, 9);
+    // no edit past a neighbour: the tuck cannot go 0.1 s later when the landing is 0.06 s after it
+    const tight = EVENTS.map((e, i) => (i === 4 ? { ...e, t: 6.34 } : e));
+    expect(aerialsCandidates(tight, report({ touchdownPitchDeg: 30 })).map((c) => c.words)).not.toContain(
+      'tuck 0.10 s later',
+    );
+  });
+
+  it('scores a landing before a crash, keeping the code, then the squarer', () => {
+    const landed = report({ landingCost: 0.5 });
+    const crashed = report({ ...crash('hand drag', 'x'), touchdownPitchDeg: 1 });
+    expect(aerialsScore(landed, landed)).toBeLessThan(aerialsScore(crashed, landed));
+    expect(aerialsScore(report({ code: 'fP', landingCost: 0.01 }), landed)).toBeGreaterThan(
+      aerialsScore(landed, landed),
+    );
+    expect(aerialsScore(report({ ...crash('hand drag', 'x'), touchdownPitchDeg: 5 }), landed)).toBeLessThan(
+      aerialsScore(report({ ...crash('hand drag', 'x'), touchdownPitchDeg: 30 }), landed),
+    );
+    expect(aerialsScore(crashed, landed)).toBeLessThan(
+      aerialsScore(report({ airTime: null, read: null }), landed),
+    );
+  });
+
+  it('the coach of an aerials report is aerials’ own', () => {
+    expect(COACHES.aerials).toBe(AERIALS_COACH);
+  });
+
+  it('simulated: the gallery’s fT with its landing late or its tuck late is advised back to a landing', () => {
+    const doc = motionOfSport(
+      parseMotionJson(readFileSync('public/motions/aerials/ft.json', 'utf8')),
+      'aerials',
+    );
+    const setting = { sport: 'aerials', environment: doc.environment } as const;
+    const moved = (i: number, dt: number) =>
+      doc.events.map((e, k) => (k === i ? { ...e, t: Math.round((e.t + dt) * 1000) / 1000 } : { ...e }));
+    for (const [events, kind] of [
+      [moved(4, 0.1), 'landing'],
+      [moved(3, 0.1), 'short'],
+    ] as const) {
+      const motion = new OfflineMotion(setting, events);
+      const before = motion.report() as AerialsReport;
+      expect(aerialsKind(before)).toBe(kind);
+      const advice = adviseWith(
+        AERIALS_COACH,
+        events,
+        before,
+        (e) => motion.edit(e).report as AerialsReport,
+      )!;
+      expect(advice).not.toBeNull();
+      // what it says the change gives is what the simulation gives it
+      const again = new OfflineMotion(setting, advice.events).report() as AerialsReport;
+      expect(again.trajectoryHash).toBe(advice.after.trajectoryHash);
+      expect([again.code, again.landed]).toEqual(['fT', true]);
+      expect(advice.outcome).toMatch(
+        /^fT landed, landing error \d+\.\d° RMS, \d+° (short of|past) square at touchdown$/,
+      );
+      expect(aerialsScore(again, before)).toBeLessThan(aerialsScore(before, before));
+    }
+  }, 120_000);
+});
