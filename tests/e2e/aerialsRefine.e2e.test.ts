@@ -3,10 +3,11 @@
  * (small kicker) opened by ?demo=aerials/ft lands; its landing event moved 100 ms late by keyboard
  * makes it a crash (a hand drag). The previous take is then drawn as a ghost beside the skier, skis
  * and all, on the site (the same pose set off along x while the two takes are one motion, another
- * once they part); the coaching names the crash with what the analysis measured at touchdown; the
+ * once they part); the coaching names the crash with what the analysis measured at touchdown and
+ * finds the change that lands it again; the
  * optimizer run on the landing event's time plots the landing cost of its samples with the
  * timing window, Apply makes the best time one edit (landed again), and Ctrl+Z brings back the late
- * landing and its crash.
+ * landing and its crash, whose coaching button makes the coach's change: landed as it said.
  */
 import { describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
@@ -129,6 +130,20 @@ describe('refining an aerial jump in a browser', () => {
       .poll(() => page.getByTestId('take-comparison').textContent())
       .toMatch(/^previous: fT, landed, landing error \d+\.\d° RMS · now: fT, hand drag/);
 
+    // the coaching: square enough in the air (the rotation), the landing itself was not; and, once
+    // the coaching worker has simulated a few edits, the change that lands it again
+    const hint = card.getByTestId('coach-hint');
+    expect(await hint.getAttribute('data-kind')).toBe('landing');
+    expect(await hint.textContent()).toMatch(
+      /^The rotation was right, \d+° past square at touchdown \(\d+° of somersault, 1\.\d\d s in the air from \d+\.\d km\/h at the take-off\), but the landing was not, and the hands touched the snow at 8\.\d\d s \(a hand drag\)/,
+    );
+    const advice = card.getByTestId('coach-advice');
+    await advice.waitFor({ timeout: 120_000 });
+    const said = (await advice.textContent())!;
+    expect(said).toMatch(
+      /^The change most likely to help: .+\. Simulated, it gives fT landed, landing error \d+\.\d° RMS/,
+    );
+
     // the optimizer on the landing event's time
     await page.getByText('Optimize the selected event').click();
     const settings = page.getByRole('form', { name: 'optimizer settings' });
@@ -174,6 +189,18 @@ describe('refining an aerial jump in a browser', () => {
     expect(await landingTime(page)).toBe(8.06);
     expect(await report(page)).toEqual(late);
     await expect.poll(() => verdict(page)).toMatch(/^Crash: hand drag/);
+
+    // the coach's change, applied: one edit, the landing it said
+    await card.getByTestId('coach-advice').waitFor({ timeout: 120_000 });
+    const outcome = (await card.getByTestId('coach-advice').textContent())!.match(
+      /it gives (fT landed, landing error \d+\.\d° RMS)/,
+    )![1];
+    await card.locator('button.coach-apply').click();
+    await waitForRecording(page);
+    const coached = await report(page);
+    expect(coached.landed).toBe(true);
+    expect(`fT landed, landing error ${coached.error!.toFixed(1)}° RMS`).toBe(outcome);
+    await expect.poll(() => verdict(page)).toBe('Landed.');
     expect(problems).toEqual([]);
     await page.close();
   }, 400_000);
