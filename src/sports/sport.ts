@@ -85,6 +85,27 @@ export interface SportWords {
   readonly motion: string;
   /** what the environment choices choose ("platform", "kicker"): the chooser's name */
   readonly environment: string;
+  /** the moment the motion is judged by, to watch for ("the entry", "the landing") */
+  readonly impact: string;
+}
+
+/** A preset ("try this"): a motion to make on the pads, a sentence per press (src/motion/preset.ts). */
+export interface SportPreset {
+  /** its file's name, without .json */
+  readonly name: string;
+  /** the menu's words ("201A back dive straight") */
+  readonly title: string;
+}
+
+export interface SportPresets {
+  /** the folder of its preset files under public/ (`<dir>/<name>.json`) */
+  readonly dir: string;
+  /** in the order the "Try this" menu lists them */
+  readonly list: readonly SportPreset[];
+  /** the preset the guided first motion makes (one of the list's names) */
+  readonly guided: string;
+  /** where and how fast it is made, as the guide's offer says it ("on 5 m at a quarter of the speed") */
+  readonly guidedNote: string;
 }
 
 export interface SportDefinition<Env = unknown, ActionId extends string = string> {
@@ -113,6 +134,7 @@ export interface SportDefinition<Env = unknown, ActionId extends string = string
   readonly words: SportWords;
   readonly cameras: readonly CameraFraming[];
   readonly gallery: SportGallery;
+  readonly presets: SportPresets;
 }
 
 /** An action's axis value in real units at u in [0,1]. */

@@ -18,7 +18,7 @@ import { addressOptions } from './addressOptions';
 import { MotionOpener } from './motionOpener';
 import { MotionKeeper } from './motionKeeper';
 import { MotionLibrary } from '../motion/library';
-import { FirstDiveGuide } from './help/guide';
+import { FirstMotionGuide } from './help/guide';
 import { GuideContext } from './help/guideContext';
 import { setPresentation } from './help/HelpMenu';
 import { GamepadDriver } from './gamepad/gamepadDriver';
@@ -41,7 +41,7 @@ window.addEventListener('hashchange', () => {
 // a gamepad drives the palette and the time controls (polled once an animation frame)
 new GamepadDriver(driver, refiner).start();
 const options = addressOptions(location.search, location.hash);
-const guide = new FirstDiveGuide(driver, refiner, safeStorage(), import.meta.env.BASE_URL);
+const guide = new FirstMotionGuide(driver, refiner, safeStorage(), import.meta.env.BASE_URL);
 installTestHook(driver, refiner, opener, guide);
 if (options.present) setPresentation(true, false);
 void driver.restart().then(async () => {

@@ -21,7 +21,7 @@ import { Box3, Vector3 } from 'three';
 import { ghostLinkProbe, ghostProbe, type GhostLinkProbe, type GhostProbe } from '../view/ghost';
 import type { DiveRenderLoop } from './renderLoop';
 import type { TakesState } from '../state/previousTake';
-import type { FirstDiveGuide } from './help/guide';
+import type { FirstMotionGuide } from './help/guide';
 import { gamepadStore, type GamepadState } from '../state/gamepadStore';
 
 export interface TestHook {
@@ -43,8 +43,8 @@ export interface TestHook {
   ghost(): GhostProbe | null;
   /** one link of the ghost and of the athlete as drawn, by the character's link name */
   ghostLink(name: string): GhostLinkProbe | null;
-  /** the guided first dive and the "try this" presets */
-  readonly guide: FirstDiveGuide;
+  /** the guided first motion and the "try this" presets */
+  readonly guide: FirstMotionGuide;
   /** frames the 3D view has drawn since it was built */
   framesDrawn(): number;
   /** the drawn diver's height on screen as a fraction of the view's height, null before it is drawn */
@@ -67,7 +67,7 @@ export function installTestHook(
   driver: OnlineSessionDriver,
   refiner: OfflineRefiner,
   opener: MotionOpener,
-  guide: FirstDiveGuide,
+  guide: FirstMotionGuide,
 ): TestHook {
   const hook: TestHook = {
     driver,

@@ -5,6 +5,8 @@ import { parsePreset, parsePresetJson } from '../../src/motion/preset';
 import { rejection } from './rejection';
 import { simulateMotion } from '../../src/analysis/motionRun';
 import { motionOfSport } from '../../src/motion/document';
+import { SPORT_IDS, sportOf } from '../../src/sports';
+import type { AerialsReport } from '../../src/sports/aerials/engine';
 
 const DIR = 'public/presets/diving';
 const good = () => JSON.parse(readFileSync(`${DIR}/first-dive.json`, 'utf8')) as Record<string, unknown>;
@@ -60,4 +62,30 @@ describe('presets', () => {
     expect(rejection({ ...good(), extra: 1 }, parsePreset)).toMatch(/extra is not allowed/);
     expect(rejection('{"preset": 1,', parsePresetJson)).toMatch(/^not JSON/);
   });
+
+  it.each(SPORT_IDS)(
+    '%s: the definition lists its preset files, each a motion of the sport, the guided one among them',
+    (sport) => {
+      const { dir, list, guided } = sportOf(sport).presets;
+      const files = readdirSync(`public/${dir}`).filter((f) => f.endsWith('.json'));
+      expect(list.map((p) => `${p.name}.json`).sort()).toEqual(files.sort());
+      expect(list.map((p) => p.name)).toContain(guided);
+      for (const { name } of list) {
+        const p = parsePresetJson(readFileSync(`public/${dir}/${name}.json`, 'utf8'));
+        expect([name, p.motion.sport]).toEqual([name, sport]);
+      }
+    },
+  );
+
+  it('every aerials preset lands, as the jump its title names (the first, a straight jump, no somersault)', () => {
+    const { dir, list } = sportOf('aerials').presets;
+    for (const { name, title } of list) {
+      const p = parsePresetJson(readFileSync(`public/${dir}/${name}.json`, 'utf8'));
+      const code = /^(f|b)[A-Z]+\b/.exec(title)?.[0] ?? null;
+      const doc = motionOfSport(p.motion, 'aerials');
+      const report = simulateMotion(doc).report as AerialsReport;
+      expect([name, report.code, report.landed, report.problem]).toEqual([name, code, true, null]);
+      expect(doc.environment.kicker).toBe(title.endsWith('big kicker') ? 'big' : 'small');
+    }
+  }, 120_000);
 });

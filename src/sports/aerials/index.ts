@@ -83,6 +83,7 @@ export const AERIALS: SportDefinition<AerialsEnvironment, AerialsActionId> = {
     athlete: 'skier',
     motion: 'jump',
     environment: 'kicker',
+    impact: 'the landing',
     phases: { 'in-run': 'on the in-run', flight: 'in flight', landed: 'landed' },
   },
   cameras: [
@@ -96,5 +97,18 @@ export const AERIALS: SportDefinition<AerialsEnvironment, AerialsActionId> = {
     slots: AERIALS_GALLERY_SLOTS,
     // the jumps not authored yet: each leaves the list as its motion makes its code and lands
     pending: THESIS_JUMPS.filter((code) => !AERIALS_GALLERY_SLOTS.some((s) => s.code === code && !s.bad)),
+  },
+  // the straight jump first (tests/sports/aerials/skierHelpers.ts STRAIGHT_JUMP: no somersault,
+  // landed), then the gallery's three jumps
+  presets: {
+    dir: 'presets/aerials',
+    list: [
+      { name: 'first-jump', title: 'straight jump (no somersault), small kicker' },
+      { name: 'front-tuck', title: 'fT front tuck, small kicker' },
+      { name: 'back-layout', title: 'bL back layout, small kicker' },
+      { name: 'front-pike-pike', title: 'fPP front pike-pike, big kicker' },
+    ],
+    guidedNote: 'on the small kicker at half speed',
+    guided: 'first-jump',
   },
 };

@@ -74,6 +74,7 @@ export const DIVING: SportDefinition<DivingEnvironment, DivingActionId> = {
     athlete: 'diver',
     motion: 'dive',
     environment: 'platform',
+    impact: 'the entry',
     phases: { platform: 'on the platform', flight: 'in flight', water: 'in the water' },
   },
   cameras: [
@@ -89,5 +90,16 @@ export const DIVING: SportDefinition<DivingEnvironment, DivingActionId> = {
     // dives whose motion does not yet make its number with takeoffs from the feet: made for earlier
     // takeoffs, not yet re-authored for the present ones (issue 9); each re-authored leaves the list
     pending: ['103B', '105B', '107C', '303B', '303C', '305C', '403B', '405B', '405C', '407C', '5132D'],
+  },
+  presets: {
+    dir: 'presets/diving',
+    list: [
+      { name: 'first-dive', title: '101A forward dive straight' },
+      { name: 'back-dive', title: '201A back dive straight' },
+      { name: 'inward-dive', title: '401B inward dive pike' },
+      { name: 'back-dive-tuck', title: '201C back dive tuck' },
+    ],
+    guidedNote: 'on 5 m at a quarter of the speed',
+    guided: 'first-dive',
   },
 };

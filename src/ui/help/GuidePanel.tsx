@@ -1,15 +1,21 @@
 /**
- * The guided first dive's panel over the view: the offer on a first visit, then the stage to press
- * (its number, the pad's name and why), what is happening while the clock runs, and at the end the
- * result card explained. Skip or Done ends it and is remembered.
+ * The guided first motion's panel over the view, in the words of the sport on screen: the offer
+ * on a first visit, then the stage to press (its number, the pad's name and why), what is
+ * happening while the clock runs, and at the end the result card explained. Skip or Done ends it
+ * and is remembered.
  */
-import { DIVING_ACTION_BY_ID } from '../../sports/diving/actions';
+import { actionOf, sportOf } from '../../sports';
+import { useSession } from '../driverContext';
 import { useGuide, useGuideState } from './guideContext';
 
 export function GuidePanel() {
   const guide = useGuide();
   const step = useGuideState((s) => s.step);
+  const sport = useSession((s) => s.setting.sport);
   if (!step) return null;
+  const { words, presets } = sportOf(sport);
+  const motion = words.motion;
+  const name = `guided first ${motion}`;
   const skip = (
     <button type="button" onClick={() => guide.end('skipped')}>
       Skip the guide
@@ -17,13 +23,13 @@ export function GuidePanel() {
   );
   if (step.kind === 'offer')
     return (
-      <section className="guide-panel" aria-label="guided first dive" data-guide="offer">
+      <section className="guide-panel" aria-label={name} data-guide="offer">
         <p>
-          <strong>New here?</strong> Make your first dive in a few minutes: the guide shows which pad to press
-          and when, on 5 m at a quarter of the speed.
+          <strong>New here?</strong> Make your first {motion} in a few minutes: the guide shows which pad to
+          press and when, {presets.guidedNote}.
         </p>
         <button type="button" className="primary" onClick={() => void guide.begin()}>
-          Guide my first dive
+          Guide my first {motion}
         </button>{' '}
         <button type="button" onClick={() => guide.end('skipped')}>
           Not now
@@ -31,9 +37,9 @@ export function GuidePanel() {
       </section>
     );
   if (step.kind === 'press') {
-    const label = DIVING_ACTION_BY_ID.get(step.action)?.label ?? step.action;
+    const label = actionOf(sport, step.action)?.label ?? step.action;
     return (
-      <section className="guide-panel" aria-label="guided first dive" data-guide="press" aria-live="polite">
+      <section className="guide-panel" aria-label={name} data-guide="press" aria-live="polite">
         <p className="guide-stage">
           Step {step.index + 1} of {step.of}: press <strong data-testid="guide-pad">{label}</strong> at the
           highlighted mark
@@ -43,7 +49,7 @@ export function GuidePanel() {
         <p>{step.say}</p>
         {step.other && <p className="guide-other">That was another pad: the guide waits for {label}.</p>}
         <p className="muted">
-          For this first dive the guide presses at the mark wherever on the pad you press.
+          For this first {motion} the guide presses at the mark wherever on the pad you press.
         </p>
         {skip}
       </section>
@@ -51,24 +57,24 @@ export function GuidePanel() {
   }
   if (step.kind === 'watch')
     return (
-      <section className="guide-panel" aria-label="guided first dive" data-guide="watch" aria-live="polite">
+      <section className="guide-panel" aria-label={name} data-guide="watch" aria-live="polite">
         <p>{step.say}</p>
         {skip}
       </section>
     );
   if (step.kind === 'problem')
     return (
-      <section className="guide-panel" aria-label="guided first dive" data-guide="problem" role="alert">
+      <section className="guide-panel" aria-label={name} data-guide="problem" role="alert">
         <p>{step.say}</p>
         <button type="button" onClick={() => void guide.begin()}>
-          Start the guided dive again
+          Start the guided {motion} again
         </button>{' '}
         {skip}
       </section>
     );
   return (
-    <section className="guide-panel guide-result" aria-label="guided first dive" data-guide="result">
-      <h2>Your dive, explained</h2>
+    <section className="guide-panel guide-result" aria-label={name} data-guide="result">
+      <h2>Your {motion}, explained</h2>
       <ul data-testid="guide-result">
         {step.lines.map((l) => (
           <li key={l}>{l}</li>

@@ -1,14 +1,17 @@
 /**
- * The top bar's Help menu: the guided first dive (again, after it was done or skipped), the
+ * The top bar's Help menu: the guided first motion of the sport on screen (again, after it was done or skipped), the
  * keyboard help (`?`), and the projector layout.
  */
 import { useStore } from 'zustand';
 import { uiStore } from '../../state/uiStore';
 import { sessionStore } from '../../state/sessionStore';
 import { useGuide } from './guideContext';
+import { sportOf } from '../../sports';
+import { useSession } from '../driverContext';
 
 export function HelpMenu() {
   const guide = useGuide();
+  const motion = useSession((s) => sportOf(s.setting.sport).words.motion);
   const presentation = useStore(uiStore, (s) => s.presentation);
   const close = (e: { currentTarget: HTMLElement }) =>
     e.currentTarget.closest('details')?.removeAttribute('open');
@@ -24,7 +27,7 @@ export function HelpMenu() {
               void guide.begin();
             }}
           >
-            Guided first dive
+            Guided first {motion}
           </button>
         </li>
         <li>
@@ -57,7 +60,7 @@ export function HelpMenu() {
 }
 
 /**
- * Projector layout on or off, with the follow camera (the diver framed large) while it is on, and
+ * Projector layout on or off, with the follow camera (the athlete framed large) while it is on, and
  * fullscreen when asked from a click.
  */
 export function setPresentation(on: boolean, fullscreen = true): void {

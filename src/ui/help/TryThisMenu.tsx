@@ -1,35 +1,31 @@
 /**
- * "Try this": the shipped presets; choosing one stands its diver ready at its platform and speed
- * and shows its points on the pads, numbered in order with their times, to press in turn.
+ * "Try this": the presets of the sport on screen (its definition's, src/sports/<sport>/index.ts);
+ * choosing one stands its athlete ready in its environment and at its speed and shows its points
+ * on the pads, numbered in order with their times, to press in turn.
  */
 import { useGuide, useGuideState } from './guideContext';
-import { PRESET_NAMES, type PresetName } from './presetLoad';
-
-const TITLES: Readonly<Record<PresetName, string>> = {
-  'first-dive': '101A forward dive straight',
-  'back-dive': '201A back dive straight',
-  'inward-dive': '401B inward dive pike',
-  'back-dive-tuck': '201C back dive tuck',
-};
+import { presetsOf } from './presetLoad';
+import { useSession } from '../driverContext';
 
 export function TryThisMenu() {
   const guide = useGuide();
-  const shown = useGuideState((s) => s.shown?.name ?? null);
+  const sport = useSession((s) => s.setting.sport);
+  const shown = useGuideState((s) => (s.shown ? `${s.shown.sport}/${s.shown.name}` : null));
   return (
     <details className="try-this">
       <summary>Try this</summary>
       <ul>
-        {PRESET_NAMES.map((name) => (
+        {presetsOf(sport).map(({ name, title }) => (
           <li key={name}>
             <button
               type="button"
-              aria-pressed={shown === name}
+              aria-pressed={shown === `${sport}/${name}`}
               onClick={(e) => {
                 e.currentTarget.closest('details')?.removeAttribute('open');
-                void guide.show(name);
+                void guide.show({ sport, name });
               }}
             >
-              {TITLES[name]}
+              {title}
             </button>
           </li>
         ))}

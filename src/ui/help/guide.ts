@@ -1,28 +1,31 @@
 /**
- * The guided first dive (issue 12): one forward dive on 5 m at a slow speed, made by the user on the
- * live simulation, one stage at a time. The guide highlights the pad to press next and the point on
- * it; between presses it runs the clock and stops it at the moment of the next event (the clock is
- * stepped to the exact millisecond, as the test hook's stepTo does), so "when" is the guide's and
- * "which pad, where" is shown. At the end the result card is explained from the report. Its dive is
- * data, a preset (public/presets/diving/first-dive.json): retuning the dive changes no code.
+ * The guided first motion (issue 12) of the sport on screen: the preset its definition names
+ * for it (`presets.guided`, src/sports/<sport>/index.ts) at a slow speed, made by the user on
+ * the live simulation, one stage at a time. The guide highlights the pad to press next and the point on it; between presses it runs the clock and stops it at the moment of
+ * the next event (the clock is stepped to the exact millisecond, as the test hook's stepTo does),
+ * so "when" is the guide's and "which pad, where" is shown. At the end the result card is
+ * explained from the report (its sport's result view, src/ui/results/). Its motion is data, a
+ * preset (public/presets/<sport>/): retuning it changes no code.
  *
  * Offered once on a first visit (not over a link, a demo or the classroom view); done or skipped,
  * it is remembered, and the Help menu starts it again. "Try this" shows any preset's points on the
  * pads (numbered, with their times) without guiding.
  */
-import { settingOf } from '../../sports';
+import { actionOf, settingOf, sportOf, type SportId } from '../../sports';
 import { createStore } from 'zustand/vanilla';
-import { DIVING_ACTION_BY_ID } from '../../sports/diving/actions';
-import type { MotionReport } from '../../analysis/report';
+import type { SportReportOf } from '../../sports/engines';
 import type { MotionPreset } from '../../motion/preset';
 import type { LiveStats } from '../../worker/protocol';
 import type { PadPoint } from '../../state/sessionStore';
-import { verdictText } from '../../analysis/entryWords';
 import type { OnlineSessionDriver } from '../onlineSession';
 import type { OfflineRefiner } from '../offlineRefiner';
-import { loadPreset, type PresetName } from './presetLoad';
+import { resultView } from '../results';
+import { loadPreset, type PresetRef } from './presetLoad';
 
-/** localStorage key: the guided dive was done or skipped, so it is not offered again */
+/**
+ * localStorage key: the guided first motion was done or skipped, so it is not offered again (named
+ * as when diving was the only sport: returning users keep their answer)
+ */
 export const GUIDE_SEEN_KEY = 'animation-palette.first-dive';
 /**
  * wall seconds before an event that the guide stops the running clock: a clock report comes every
@@ -46,34 +49,19 @@ export type GuideStep =
     }
   /** the clock runs (or the worker is busy) until the next press */
   | { readonly kind: 'watch'; readonly say: string }
-  /** the dive is in: the result card explained, line by line */
+  /** the motion is in: the result card explained, line by line */
   | { readonly kind: 'result'; readonly lines: readonly string[] }
   | { readonly kind: 'problem'; readonly say: string };
 
 export interface GuideState {
   step: GuideStep | null;
-  /** the preset whose points the pads show ("try this", and the guided dive's) */
-  shown: { readonly name: PresetName; readonly preset: MotionPreset } | null;
+  /** the preset whose points the pads show ("try this", and the guided motion's) */
+  shown: (PresetRef & { readonly preset: MotionPreset }) | null;
 }
 
-/** The result card in a few sentences, from the report and the preset's own words. */
-export function resultLines(report: MotionReport, preset: MotionPreset): string[] {
-  return [
-    report.code
-      ? `The title, ${report.code}, is the dive number the simulation recognized from the rotation and the position.`
-      : 'The title says no dive number: the rotation and position match no listed dive.',
-    preset.result,
-    report.entryVerdict ? `The entry: ${verdictText(report.entryVerdict)}` : 'There was no water entry.',
-    report.valid
-      ? 'It is a valid dive.'
-      : `It is not a valid dive: ${report.problem ?? 'see what went wrong on the card'}. The card says what to try.`,
-    'Edit it on the timeline below the view (drag an event, or press a pad to insert one), or press New live dive.',
-  ];
-}
-
-export class FirstDiveGuide {
+export class FirstMotionGuide {
   readonly store = createStore<GuideState>()(() => ({ step: null, shown: null }));
-  /** bumped when a guided dive begins or ends, so a stale one's awaits stop there */
+  /** bumped when a guided motion begins or ends, so a stale one's awaits stop there */
   private run = 0;
   private restarting = false;
 
@@ -83,7 +71,7 @@ export class FirstDiveGuide {
     private readonly storage: Pick<Storage, 'getItem' | 'setItem'> | null,
     private readonly base: string,
   ) {
-    // a restart, a platform change or a motion opened by the user ends the guided dive
+    // a restart, another environment or sport, or a motion opened by the user ends the guided motion
     driver.store.subscribe((next, prev) => {
       if (next.status === 'loading' && prev.status !== 'loading' && !this.restarting) this.end(null);
     });
@@ -97,7 +85,7 @@ export class FirstDiveGuide {
     this.store.setState({ step });
   }
 
-  /** Offers the guided dive on a first visit. */
+  /** Offers the guided first motion on a first visit. */
   offerIfNew(): void {
     let seen: string | null = null;
     try {
@@ -121,11 +109,11 @@ export class FirstDiveGuide {
     this.store.setState({ step: null, shown: null });
   }
 
-  /** Shows a preset's points on the pads and stands its diver ready, at its speed ("try this"). */
-  async show(name: PresetName): Promise<MotionPreset | null> {
+  /** Shows a preset's points on the pads and stands its athlete ready, at its speed ("try this"). */
+  async show(ref: PresetRef): Promise<MotionPreset | null> {
     let preset: MotionPreset;
     try {
-      preset = await loadPreset(this.base, name);
+      preset = await loadPreset(this.base, ref);
     } catch (err) {
       this.set({ kind: 'problem', say: err instanceof Error ? err.message : String(err) });
       return null;
@@ -138,16 +126,23 @@ export class FirstDiveGuide {
     } finally {
       this.restarting = false;
     }
-    this.store.setState({ shown: { name, preset } });
+    this.store.setState({ shown: { sport: ref.sport, name: ref.name, preset } });
     return preset;
   }
 
-  /** Starts (or starts again) the guided first dive. */
+  /** The sport on screen: its presets and words are the guide's. */
+  private get sport(): SportId {
+    return this.driver.store.getState().setting.sport;
+  }
+
+  /** Starts (or starts again) the guided first motion of the sport on screen. */
   async begin(): Promise<void> {
     this.end(null);
     const run = this.run;
-    this.set({ kind: 'watch', say: 'Standing the diver on the 5 m platform…' });
-    const preset = await this.show('first-dive');
+    const sport = this.sport;
+    const { words, presets } = sportOf(sport);
+    this.set({ kind: 'watch', say: `Standing the ${words.athlete} ready…` });
+    const preset = await this.show({ sport, name: presets.guided });
     if (!preset || run !== this.run) return;
     this.ask(run, preset, 0);
   }
@@ -169,7 +164,7 @@ export class FirstDiveGuide {
 
   /**
    * A press on a pad while guiding; true when the guide took it (the highlighted pad, pressed at
-   * the guide's point so the first dive is the preset's; another pad is not pressed, and the guide
+   * the guide's point so the first motion is the preset's; another pad is not pressed, and the guide
    * says which one it waits for).
    */
   press(action: string): boolean {
@@ -188,9 +183,11 @@ export class FirstDiveGuide {
   private async pressed(run: number, preset: MotionPreset, index: number): Promise<void> {
     const events = preset.motion.events;
     const e = events[index];
+    const sport = preset.motion.sport;
+    const { words } = sportOf(sport);
     this.set({
       kind: 'watch',
-      say: `${DIVING_ACTION_BY_ID.get(e.action)?.label ?? e.action}: watch the diver.`,
+      say: `${actionOf(sport, e.action)?.label ?? e.action}: watch the ${words.athlete}.`,
     });
     const first = index === 0;
     if (first) this.restarting = true;
@@ -206,18 +203,18 @@ export class FirstDiveGuide {
       if (!reached) {
         this.set({
           kind: 'problem',
-          say: 'The clock ran past the moment of the next press (the machine was busy). Start the guided dive again from the Help menu.',
+          say: `The clock ran past the moment of the next press (the machine was busy). Start the guided ${words.motion} again from the Help menu.`,
         });
         return;
       }
       this.ask(run, preset, index + 1);
       return;
     }
-    this.set({ kind: 'watch', say: 'The diver is in the air: watch the entry.' });
+    this.set({ kind: 'watch', say: `The ${words.athlete} is in the air: watch ${words.impact}.` });
     this.driver.run();
-    const report = await this.diveOnTimeline();
+    const report = await this.motionOnTimeline();
     if (run !== this.run) return;
-    this.set({ kind: 'result', lines: resultLines(report, preset) });
+    this.set({ kind: 'result', lines: [...resultView(report).explain(report, preset.result)] });
   }
 
   /** Runs the live clock to simulated time t and stops it there exactly; false if it was past t. */
@@ -256,8 +253,8 @@ export class FirstDiveGuide {
     });
   }
 
-  /** Waits for the finished dive's recording on the timeline; its report. */
-  private diveOnTimeline(): Promise<MotionReport> {
+  /** Waits for the finished motion's recording on the timeline; its report. */
+  private motionOnTimeline(): Promise<SportReportOf> {
     const o = this.refiner.store;
     const ready = () => {
       const s = o.getState();
@@ -271,8 +268,7 @@ export class FirstDiveGuide {
         if (!report) return;
         offO();
         offS();
-        // the guided first dive is a dive (its preset is diving's): its report is diving's
-        resolve(report as MotionReport);
+        resolve(report);
       };
       const offO = o.subscribe(check);
       const offS = this.driver.store.subscribe(check);

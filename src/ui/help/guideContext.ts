@@ -1,12 +1,12 @@
-/** The guided first dive and the "try this" presets, for the components. */
+/** The guided first motion and the "try this" presets, for the components. */
 import { createContext, useContext } from 'react';
 import { useStore } from 'zustand';
 import { useShallow } from 'zustand/react/shallow';
-import type { FirstDiveGuide, GuideState } from './guide';
+import type { FirstMotionGuide, GuideState } from './guide';
 
-export const GuideContext = createContext<FirstDiveGuide | null>(null);
+export const GuideContext = createContext<FirstMotionGuide | null>(null);
 
-export function useGuide(): FirstDiveGuide {
+export function useGuide(): FirstMotionGuide {
   const guide = useContext(GuideContext);
   if (!guide) throw new Error('no guide: render inside <GuideContext.Provider>');
   return guide;

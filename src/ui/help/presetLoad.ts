@@ -1,22 +1,37 @@
 /**
- * Fetches a preset ("try this", the guided first dive) from public/presets/diving/NAME.json and
- * reads it with the preset reader (src/motion/preset.ts): a preset that cannot be read says why.
+ * Fetches a preset ("try this", the guided first motion) of a sport from its definition's preset
+ * folder (public/<presets.dir>/NAME.json: presets/diving/, presets/aerials/) and reads it with the
+ * preset reader (src/motion/preset.ts): a preset that cannot be read says why, and one whose motion
+ * is of another sport than the one it is listed for is refused.
  */
 import { parsePresetJson, type MotionPreset } from '../../motion/preset';
 import { messageOf } from '../../motion/error';
+import { sportOf, type SportId } from '../../sports';
+import type { SportPreset } from '../../sports/sport';
 
-/** The shipped presets, in the order the "Try this" menu lists them. */
-export const PRESET_NAMES = ['first-dive', 'back-dive', 'inward-dive', 'back-dive-tuck'] as const;
-export type PresetName = (typeof PRESET_NAMES)[number];
+/** A preset of a sport, as the guide and the "Try this" menu name it. */
+export interface PresetRef {
+  readonly sport: SportId;
+  readonly name: string;
+}
 
-export const presetUrl = (base: string, name: string): string => `${base}presets/diving/${name}.json`;
+/** A sport's presets, in the order the "Try this" menu lists them. */
+export const presetsOf = (sport: SportId): readonly SportPreset[] => sportOf(sport).presets.list;
 
-export async function loadPreset(base: string, name: PresetName): Promise<MotionPreset> {
+export const presetUrl = (base: string, { sport, name }: PresetRef): string =>
+  `${base}${sportOf(sport).presets.dir}/${name}.json`;
+
+export async function loadPreset(base: string, ref: PresetRef): Promise<MotionPreset> {
   try {
-    const response = await fetch(presetUrl(base, name));
-    if (!response.ok) throw new Error(`there is no preset "${name}"`);
-    return parsePresetJson(await response.text());
+    if (!presetsOf(ref.sport).some((p) => p.name === ref.name))
+      throw new Error(`${sportOf(ref.sport).title} has no preset "${ref.name}"`);
+    const response = await fetch(presetUrl(base, ref));
+    if (!response.ok) throw new Error(`there is no preset "${ref.name}"`);
+    const preset = parsePresetJson(await response.text());
+    if (preset.motion.sport !== ref.sport)
+      throw new Error(`its motion is ${preset.motion.sport}, not ${ref.sport}`);
+    return preset;
   } catch (err) {
-    throw new Error(`The preset "${name}" cannot be opened: ${messageOf(err)}`);
+    throw new Error(`The preset "${ref.name}" cannot be opened: ${messageOf(err)}`);
   }
 }

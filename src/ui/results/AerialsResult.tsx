@@ -67,6 +67,19 @@ export const AERIALS_RESULT: ResultView<AerialsReport> = {
     report.problem && report.problemKind !== 'crash' ? [{ key: 'problem', words: report.problem }] : [],
   // what an aerials coach says of it (src/sports/aerials/coaching.ts), and the change most likely to help
   Advice: Coaching,
+  explain: (report, presetResult) => [
+    report.code
+      ? `The title, ${report.code}, is the jump's code the simulation recognized from its somersaults, the twists in them and the position held.`
+      : `The title says no jump code: ${report.name}.`,
+    presetResult,
+    report.landed
+      ? `It landed: only the skis touched the snow through the landing area${report.landingErrorDeg === null ? '' : `, ${report.landingErrorDeg.toFixed(1)}° RMS from square to the hill (the landing error: 0 is the skier along the snow's normal all the way)`}.`
+      : `It crashed: ${report.problem ?? report.crash ?? 'not landed'}. The card says what to try.`,
+    report.airTime === null
+      ? 'The skis never left the kicker.'
+      : `Air time ${report.airTime.toFixed(2)} s, from ${report.takeoffSpeedKmh === null ? 'the take-off' : `${report.takeoffSpeedKmh.toFixed(1)} km/h at the take-off`}.`,
+    'Edit it on the timeline below the view (drag an event, or press a pad to insert one), or press New live jump.',
+  ],
   outcome: (report) =>
     `${report.code ?? 'no jump code'}, ${report.landed ? 'landed' : (report.crash ?? 'not landed')}` +
     (report.landingErrorDeg === null ? '' : `, landing error ${report.landingErrorDeg.toFixed(1)}° RMS`),

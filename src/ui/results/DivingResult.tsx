@@ -9,7 +9,7 @@ import type { MotionReport } from '../../analysis/report';
 import { isEntryFault } from '../../analysis/entryVerdict';
 import { ENTRY_LABELS, contactText, maxText, verdictText, waterText } from '../../analysis/entryWords';
 import { Coaching } from '../Coaching';
-import { diveOutcomeText } from './divingOutcome';
+import { diveExplained, diveOutcomeText } from './divingOutcome';
 import { fixed, type ResultView } from './resultView';
 
 function DivingDetails({ report }: { report: MotionReport }) {
@@ -78,4 +78,5 @@ export const DIVING_RESULT: ResultView<MotionReport> = {
   },
   Advice: Coaching,
   outcome: diveOutcomeText,
+  explain: diveExplained,
 };

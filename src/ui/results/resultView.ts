@@ -22,6 +22,11 @@ export interface ResultView<Report> {
   readonly Advice?: ComponentType<{ report: Report }>;
   /** the take's outcome in a few words, for the previous take beside this one */
   readonly outcome: (report: Report) => string;
+  /**
+   * the card explained in a few sentences, at the end of the guided first motion, with the
+   * preset's own sentence about its result
+   */
+  readonly explain: (report: Report, presetResult: string) => readonly string[];
 }
 
 /** "1.23 s", or "–" when the figure is not known */
