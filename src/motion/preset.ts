@@ -1,8 +1,8 @@
 /**
  * A preset ("try this"): a motion to make by pressing the pads, with how to make it: the speed to
- * dive at and, for each event, a sentence saying what that stage of the dive does. The guided first
- * dive is one (public/presets/diving/first-dive.json), so its dive can be retuned as data. Its
- * motion is a motion document like any other, checked by the same reader (parseMotion, any known
+ * make it at and, for each event, a sentence saying what that stage of the motion does. Each sport
+ * lists its own (its definition's `presets`, files in public/presets/<sport>/); the guided first
+ * motion is one, so it can be retuned as data. Its motion is a motion document like any other, checked by the same reader (parseMotion, any known
  * version); the rest is checked here. Throws only MotionError.
  *
  *   { "preset": 1, "speed": 0.25, "motion": { ...a motion document... },

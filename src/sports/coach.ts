@@ -16,7 +16,7 @@ export interface CoachHint {
 
 /** A change to try: the edited events (one timeline edit) and how a coach would say it. */
 export interface CoachCandidate {
-  /** "extend 0.08 s earlier", "tuck 0.05 s earlier" */
+  /** how a coach says the change: an action, by how much, which way ("… 0.08 s earlier") */
   readonly words: string;
   readonly events: EngineEvent[];
 }

@@ -1,8 +1,8 @@
 /**
- * The previous take's diver ("what if"): the same diver model drawn translucent in one light
- * colour, posed from the previous recording at the same time as the current take, and set
- * GHOST_OFFSET_X beside it along the platform's edge, labelled "previous" above its centre of
- * mass. Seen from the front both stand side by side; from the side (the judges' view along -x) the
+ * The previous take's athlete ("what if"): the same model drawn translucent in one colour, posed
+ * from the previous recording at the same time as the current take, and set beside it along x as
+ * the venue says (src/view/venues/: its offset and colour; diving's GHOST_OFFSET_X along the
+ * platform's edge, pale), labelled "previous" above its centre of mass. Seen from the front both stand side by side; from the side (the judges' view along -x) the
  * ghost is behind the diver, a paler outline wherever the two poses part. Only drawing: the render
  * loop samples the previous recording and hands the frame over.
  */
@@ -19,6 +19,7 @@ import {
 import type { LinkGeometry } from '../sim/character/geometry';
 import type { Palette } from './colors';
 import { DiverModel, type GhostLook } from './diverModel';
+import type { VenueGhost } from './venues/venue';
 
 /**
  * m along x (towards the diver's right, the side away from the side camera): clear of the diver's
@@ -43,10 +44,14 @@ export class GhostDiver {
   private readonly label: Sprite | null;
   private readonly com = new Vector3();
 
-  constructor(geometry: readonly LinkGeometry[], palette: Palette) {
+  constructor(
+    geometry: readonly LinkGeometry[],
+    palette: Palette,
+    venue: VenueGhost = { offsetX: GHOST_OFFSET_X, look: GHOST_LOOK },
+  ) {
     this.root.name = GHOST_NAME;
-    this.root.position.x = GHOST_OFFSET_X;
-    this.model = new DiverModel(geometry, palette, undefined, GHOST_LOOK);
+    this.root.position.x = venue.offsetX;
+    this.model = new DiverModel(geometry, palette, undefined, venue.look);
     this.model.root.name = 'ghost-diver';
     this.root.add(this.model.root);
     this.label = makeLabel(GHOST_LABEL);

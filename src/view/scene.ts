@@ -143,6 +143,8 @@ export function createSportScene(canvas: HTMLCanvasElement, options: SportSceneO
   let palette: Palette = PALETTE;
   let diver: DiverModel | null = null;
   let ghost: GhostDiver | null = null;
+  /** the ghost's links, to draw it again on another sport's venue */
+  let ghostGeometry: readonly LinkGeometry[] | null = null;
 
   const applyPalette = (): void => {
     sky.setPalette(palette);
@@ -247,7 +249,8 @@ export function createSportScene(canvas: HTMLCanvasElement, options: SportSceneO
     },
     setGhost(geometry) {
       ghost?.dispose();
-      ghost = geometry ? new GhostDiver(geometry, palette) : null;
+      ghostGeometry = geometry;
+      ghost = geometry ? new GhostDiver(geometry, palette, venue.ghost) : null;
       if (ghost) scene.add(ghost.root);
     },
     setGhostPose(states, offset = 0) {
@@ -284,6 +287,8 @@ export function createSportScene(canvas: HTMLCanvasElement, options: SportSceneO
       splash.setPalette(palette);
       scene.add(...scenery.pieces(), splash.object);
       framing = venue.framing;
+      // the ghost stands and looks as this venue has it (hidden until it is posed again)
+      if (ghost) this.setGhost(ghostGeometry);
       lights.aim(framing.lightHeight(next.environment));
       if (preset === 'orbit') {
         const start = framing.orbitStart(next.environment, camera.aspect, camera.fov);

@@ -7,14 +7,15 @@
  * finds the change that lands it again; the
  * optimizer run on the landing event's time plots the landing cost of its samples with the
  * timing window, Apply makes the best time one edit (landed again), and Ctrl+Z brings back the late
- * landing and its crash, whose coaching button makes the coach's change: landed as it said.
+ * landing and its crash, whose coaching button makes the coach's change: landed as it said. Jump
+ * again: the last take waits beside the skier at the start, as the live jump's ghost.
  */
 import { describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { browserForFile } from './browser';
 import { openApp, waitForRecording, waitForView } from './appPage';
 import { RESULTS_DIR, recordMeasurement } from './measurements';
-import { GHOST_OFFSET_X } from '../../src/view/ghost';
+import { AERIALS_GHOST } from '../../src/view/venues/aerials';
 import type { AerialsReport } from '../../src/sports/aerials/engine';
 
 const url = inject('appUrl');
@@ -86,12 +87,14 @@ describe('refining an aerial jump in a browser', () => {
       const l = await ghostLink(page, link);
       expect(l.ghostVisible, link).toBe(true);
       expect(l.athleteVisible, link).toBe(true);
-      expect(l.ghost![0] - l.athlete![0], link).toBeCloseTo(GHOST_OFFSET_X, 4);
+      expect(l.ghost![0] - l.athlete![0], link).toBeCloseTo(AERIALS_GHOST.offsetX, 4);
       expect(l.ghost![1], link).toBeCloseTo(l.athlete![1], 4);
       expect(l.ghost![2], link).toBeCloseTo(l.athlete![2], 4);
     }
     const g = (await page.evaluate(() => window.__ap!.ghost()))!;
     expect(g.labelVisible).toBe(true);
+    // in the venue's colour for the snow, not diving's pale one
+    expect(g.opacity).toBeCloseTo(AERIALS_GHOST.look.opacity, 5);
     // seen from down the hill, the result card folded: the two skiers side by side
     const card = page.getByRole('region', { name: 'result' });
     await card.getByRole('button', { name: 'Fold' }).click();
@@ -114,7 +117,7 @@ describe('refining an aerial jump in a browser', () => {
     const parted = Math.max(
       ...apart.map((l) =>
         Math.hypot(
-          l.ghost![0] - l.athlete![0] - GHOST_OFFSET_X,
+          l.ghost![0] - l.athlete![0] - AERIALS_GHOST.offsetX,
           l.ghost![1] - l.athlete![1],
           l.ghost![2] - l.athlete![2],
         ),
@@ -201,6 +204,20 @@ describe('refining an aerial jump in a browser', () => {
     expect(coached.landed).toBe(true);
     expect(`fT landed, landing error ${coached.error!.toFixed(1)}° RMS`).toBe(outcome);
     await expect.poll(() => verdict(page)).toBe('Landed.');
+
+    // Jump again: live, the take last on the timeline races the new jump as its ghost, from the
+    // same start, beside the skier waiting at the top of the in-run
+    await card.getByRole('button', { name: 'Jump again' }).click();
+    await page.waitForFunction(() => window.__ap!.state().status === 'ready');
+    await expect
+      .poll(async () => (await page.evaluate(() => window.__ap!.ghost()))?.visible ?? false)
+      .toBe(true);
+    for (const link of ['pelvis', 'skiL', 'skiR']) {
+      const l = await ghostLink(page, link);
+      expect(l.ghost![0] - l.athlete![0], link).toBeCloseTo(AERIALS_GHOST.offsetX, 3);
+      expect(l.ghost![1], link).toBeCloseTo(l.athlete![1], 3);
+      expect(l.ghost![2], link).toBeCloseTo(l.athlete![2], 3);
+    }
     expect(problems).toEqual([]);
     await page.close();
   }, 400_000);

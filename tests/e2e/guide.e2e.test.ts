@@ -4,6 +4,9 @@
  * there and nowhere else; the dive that comes out is the preset's (public/presets/diving/
  * first-dive.json), recognized as a forward dive, with its result card on screen and explained.
  * Done is remembered; the Help menu starts it again. "Try this" shows a preset's points on the pads.
+ * With aerials on screen, "Try this" lists aerials' presets and the guided first jump makes its
+ * straight jump (public/presets/aerials/first-jump.json), landed, its card explained in a skier's
+ * words.
  */
 import { readFileSync } from 'node:fs';
 import { afterAll, describe, expect, inject, it } from 'vitest';
@@ -13,14 +16,19 @@ import { openApp, divingState, sessionState, waitForStatus, type AppPage } from 
 import { recordMeasurement, RESULTS_DIR } from './measurements';
 import { parsePresetJson } from '../../src/motion/preset';
 import { GUIDE_SEEN_KEY } from '../../src/ui/help/guide';
+import type { AerialsReport } from '../../src/sports/aerials/engine';
 
 const url = inject('appUrl');
 const browser = browserForFile();
 const FIRST_DIVE = parsePresetJson(readFileSync('public/presets/diving/first-dive.json', 'utf8'));
 const BACK_DIVE = parsePresetJson(readFileSync('public/presets/diving/back-dive.json', 'utf8'));
 
-const panel = (page: Page) => page.getByRole('region', { name: 'guided first dive' });
-const kind = (page: Page) => panel(page).getAttribute('data-guide');
+const FIRST_JUMP = parsePresetJson(readFileSync('public/presets/aerials/first-jump.json', 'utf8'));
+const FRONT_TUCK = parsePresetJson(readFileSync('public/presets/aerials/front-tuck.json', 'utf8'));
+
+/** the guide's panel, named for the sport's motion ("guided first dive", "guided first jump") */
+const panel = (page: Page, motion = 'dive') => page.getByRole('region', { name: `guided first ${motion}` });
+const kind = (page: Page) => page.locator('.guide-panel').getAttribute('data-guide');
 
 /** Waits until the guide asks for something (a press, or the dive is in); its step text. */
 async function nextAsk(page: Page, after: string | null): Promise<{ kind: string; text: string }> {
@@ -37,8 +45,8 @@ async function nextAsk(page: Page, after: string | null): Promise<{ kind: string
   return {
     kind: (await kind(page))!,
     text:
-      (await panel(page)
-        .locator('.guide-stage')
+      (await page
+        .locator('.guide-panel .guide-stage')
         .textContent()
         .catch(() => '')) ?? '',
   };
@@ -143,4 +151,62 @@ describe('the guided first dive', () => {
     expect(problems).toEqual([]);
     await page.close();
   });
+
+  it('with aerials on screen: "Try this" lists its jumps, the guided first jump makes the straight jump, landed and explained', async () => {
+    const { page, problems } = await openApp(browser.context, url, 1280, 800);
+    await page.getByRole('group', { name: 'sport' }).getByRole('button', { name: 'aerials' }).click();
+    await waitForStatus(page, 'ready');
+    await page.getByText('Try this', { exact: true }).click();
+    const menu = page.locator('.try-this');
+    expect(await menu.getByRole('button').allTextContents()).toEqual([
+      'straight jump (no somersault), small kicker',
+      'fT front tuck, small kicker',
+      'bL back layout, small kicker',
+      'fPP front pike-pike, big kicker',
+    ]);
+    await menu.getByRole('button', { name: 'fT front tuck, small kicker' }).click();
+    await expect.poll(() => page.locator('.pad-mark').count()).toBe(FRONT_TUCK.motion.events.length);
+    await waitForStatus(page, 'ready');
+    for (const [i, e] of FRONT_TUCK.motion.events.entries()) {
+      const mark = page.locator(`.pad[data-action="${e.action}"] .pad-mark[data-mark="${i + 1}"]`);
+      expect(await mark.textContent()).toBe(`${i + 1} · ${e.t.toFixed(3)} s`);
+    }
+
+    // the Help menu's guide is the sport's: a first jump, pressed only where it shows
+    await page.getByText('Help', { exact: true }).click();
+    await page.getByRole('button', { name: 'Guided first jump' }).click();
+    let ask = await nextAsk(page, null);
+    let presses = 0;
+    while (ask.kind === 'press') {
+      expect(await page.getByTestId('guide-pad').textContent()).toBe(
+        await page.locator('.pad-guided').getAttribute('aria-label'),
+      );
+      const ring = await page
+        .getByTestId('guide-mark')
+        .evaluate((el) => ({ x: el.getBoundingClientRect().x, y: el.getBoundingClientRect().y }));
+      await page.mouse.click(ring.x, ring.y);
+      presses++;
+      ask = await nextAsk(page, ask.text);
+    }
+    expect(ask.kind).toBe('result');
+    expect(presses).toBe(FIRST_JUMP.motion.events.length);
+    const s = await sessionState(page);
+    expect(await page.evaluate(() => window.__ap!.offline().history.present)).toEqual(
+      FIRST_JUMP.motion.events,
+    );
+    expect(s.setting).toEqual({ sport: 'aerials', environment: { kicker: 'small' } });
+    expect(s.speed).toBe(FIRST_JUMP.speed);
+    const report = s.report as AerialsReport;
+    expect([report.code, report.landed]).toEqual([null, true]);
+    const lines = await panel(page, 'jump').getByTestId('guide-result').locator('li').allTextContents();
+    expect(lines[0]).toBe('The title says no jump code: straight jump (no somersault).');
+    expect(lines).toContain(FIRST_JUMP.result);
+    expect(lines.join(' ')).toMatch(
+      /It landed: only the skis touched the snow through the landing area, \d+\.\d° RMS from square/,
+    );
+    expect(await panel(page, 'jump').getByRole('heading').textContent()).toBe('Your jump, explained');
+    await page.screenshot({ path: `${RESULTS_DIR}/guided-jump.png` });
+    expect(problems).toEqual([]);
+    await page.close();
+  }, 300_000);
 });

@@ -73,6 +73,8 @@ describe('presets', () => {
       for (const { name } of list) {
         const p = parsePresetJson(readFileSync(`public/${dir}/${name}.json`, 'utf8'));
         expect([name, p.motion.sport]).toEqual([name, sport]);
+        // on whole milliseconds, as the live clock presses them (the guide's motion is the preset's)
+        for (const e of p.motion.events) expect(Math.round(e.t * 1000) / 1000).toBe(e.t);
       }
     },
   );

@@ -12,6 +12,9 @@ import { DiverModel } from '../../src/view/diverModel';
 import { GHOST_LOOK, GHOST_OFFSET_X, GhostDiver, ghostProbe } from '../../src/view/ghost';
 import { PALETTE, linkColor } from '../../src/view/colors';
 import { FRAME_BODY_STRIDE } from '../../src/worker/protocol';
+import { SKIER } from '../../src/sports/aerials/skier';
+import { AERIALS_GHOST } from '../../src/view/venues/aerials';
+import { VENUES } from '../../src/view/venues';
 
 const geometry = characterGeometry(buildCharacter(DIVER, 0.001));
 
@@ -85,5 +88,34 @@ describe('the ghost of the previous take', () => {
       expect(shape.castShadow).toBe(true);
       expect(shape.renderOrder).toBe(0);
     }
+  });
+
+  it('stands and looks as its venue has it: the skier’s in a blue that reads on snow, its skis on the kicker', () => {
+    expect(VENUES.aerials.ghost).toBe(AERIALS_GHOST);
+    expect(VENUES.diving.ghost).toEqual({ offsetX: GHOST_OFFSET_X, look: GHOST_LOOK });
+    const skier = characterGeometry(buildCharacter(SKIER, 0.001));
+    const ghost = new GhostDiver(skier, PALETTE, AERIALS_GHOST);
+    expect(ghost.root.position.x).toBe(AERIALS_GHOST.offsetX);
+    for (const link of skier) {
+      const shape = ghost.model.linkGroup(link.name)!.children[0] as Mesh;
+      const material = shape.material as MeshStandardMaterial;
+      expect([link.name, material.color.getHex(), material.opacity]).toEqual([
+        link.name,
+        AERIALS_GHOST.look.color,
+        AERIALS_GHOST.look.opacity,
+      ]);
+    }
+    // the skis are drawn, and at the offset they stay inside the 3 m kicker ramp about x = 0
+    for (const name of ['skiL', 'skiR']) {
+      const ski = skier.find((l) => l.name === name)!;
+      const halfWidth = Math.max(
+        ...ski.shapes.map((s) => (s.kind === 'box' ? Math.abs(s.offset[0]) + s.halfExtents[0] : 0)),
+      );
+      expect(ghost.model.linkGroup(name)!.children.length).toBeGreaterThan(0);
+      // the skis' centres stand about 0.1 m either side of the skier's middle (the browser test
+      // aerialsRefine.e2e.test.ts measures the drawn ones on the kicker)
+      expect(Math.abs(AERIALS_GHOST.offsetX) + 0.1 + halfWidth).toBeLessThan(1.5);
+    }
+    ghost.dispose();
   });
 });

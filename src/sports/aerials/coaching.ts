@@ -304,9 +304,9 @@ export function aerialsScore(r: AerialsReport, original: AerialsReport): number 
   return 100 + code + pitch * pitch + roll * roll;
 }
 
-/** "fT landed, landing error 7.8° RMS", "fT, still a crash: hand drag, 9° past square at touchdown" */
+/** "fT landed, landing error 7.8° RMS, …", "fT, still a crash: hand drag, 9° past square at touchdown"; a jump without a code by its name */
 export function aerialsOutcome(r: AerialsReport): string {
-  const code = r.code ?? 'no jump code';
+  const code = r.code ?? r.name;
   if (r.airTime === null) return `${code}, no take-off (${r.problem ?? 'the skis never left the kicker'})`;
   const past = pastSquare(r);
   const square = past === null ? '' : `, ${squareWords(r, past)} at touchdown`;

@@ -11,7 +11,7 @@ export interface ResultFault {
 }
 
 export interface ResultView<Report> {
-  /** a valid dive, a landed jump */
+  /** the motion counts (the sport's own rule) */
   readonly valid: (report: Report) => boolean;
   /** the words after the code: its name, or why it is none */
   readonly title: (report: Report) => string;

@@ -23,7 +23,7 @@ import { fitDistance, type Framing, type Vec3 } from '../cameraFraming';
 import type { Palette } from '../colors';
 import { SnowSpray } from '../snowSpray';
 import { KICKER_PIECES, LOWEST_START_M, siteProfile, type SiteProfile } from './aerialsSite';
-import type { SportVenue, VenueScenery } from './venue';
+import type { SportVenue, VenueGhost, VenueScenery } from './venue';
 
 /** m: the width of the groomed lanes (x from -half to +half), and of the hillside beyond */
 const SITE_HALF_WIDTH = 14;
@@ -41,6 +41,14 @@ const LINE_LIFT = 0.02;
 const LINE_EVERY = 5;
 
 const OTHER: Readonly<Record<KickerSize, KickerSize>> = { small: 'big', big: 'small' };
+
+/**
+ * The previous take's skier, 1.3 m to the skier's right: its skis (a hand's width apart) still on
+ * the kicker's ramp (KICKER_WIDTH wide about x = 0) and on the same lane of snow, clear of the
+ * other kicker (OTHER_KICKER_X); a mid blue, not the pale grey of the diving venue, which the white
+ * snow swallows.
+ */
+export const AERIALS_GHOST: VenueGhost = { offsetX: -1.3, look: { color: 0x3f6fb5, opacity: 0.45 } };
 
 /** z samples from the top of the in-run to the out-run's end, every SAMPLE_STEP */
 function samples(profile: SiteProfile): number[] {
@@ -259,4 +267,5 @@ export const AERIALS_VENUE: SportVenue<AerialsEnvironment> = {
     // the shadows are cast round the kicker and the knoll, where the jump is watched
     lightHeight: () => 0,
   },
+  ghost: AERIALS_GHOST,
 };

@@ -9,6 +9,7 @@ import type { Palette } from '../colors';
 import { createPool } from '../pool';
 import { Splash } from '../splash';
 import { createTower } from '../tower';
+import { GHOST_LOOK, GHOST_OFFSET_X } from '../ghost';
 import type { SportVenue } from './venue';
 
 export const DIVING_VENUE: SportVenue<DivingEnvironment> = {
@@ -54,4 +55,7 @@ export const DIVING_VENUE: SportVenue<DivingEnvironment> = {
     standingCentre: ({ platform }) => standingCentre(platform),
     lightHeight: ({ platform }) => platform,
   },
+  // beside the diver along the platform's edge, short of the other platform's (x = -1.8); pale on
+  // the sky and the grey tower
+  ghost: { offsetX: GHOST_OFFSET_X, look: GHOST_LOOK },
 };

@@ -7,6 +7,7 @@
 import type { Object3D } from 'three';
 import type { Palette } from '../colors';
 import type { Framing, Vec3 } from '../cameraFraming';
+import type { GhostLook } from '../diverModel';
 
 /** The scenery of one environment, changed in place to another of the same sport. */
 export interface VenueScenery<Env> {
@@ -60,6 +61,16 @@ export interface ImpactSurface {
   readonly clearance: number;
 }
 
+/**
+ * How the previous take's ghost (src/view/ghost.ts) stands on the venue: set off along x beside
+ * the athlete, clear of its width and still on the venue's ground, in a colour that reads there.
+ */
+export interface VenueGhost {
+  /** m along x (negative: the athlete's right, the side away from the side camera) */
+  readonly offsetX: number;
+  readonly look: GhostLook;
+}
+
 export interface SportVenue<Env> {
   readonly id: string;
   /**
@@ -73,4 +84,5 @@ export interface SportVenue<Env> {
   readonly createImpact: () => ImpactEffect;
   readonly impactSurface: (environment: Env) => ImpactSurface;
   readonly framing: VenueFraming<Env>;
+  readonly ghost: VenueGhost;
 }

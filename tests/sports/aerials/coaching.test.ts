@@ -198,6 +198,27 @@ describe('aerials coaching', () => {
     );
   });
 
+  it('tells an outcome by its code, or a jump without one by its name', () => {
+    expect(AERIALS_COACH.outcome(report({ touchdownPitchDeg: -5.3 }))).toBe(
+      'fT landed, landing error 7.8° RMS, 5° short of square at touchdown',
+    );
+    expect(
+      AERIALS_COACH.outcome(
+        report({
+          code: null,
+          name: 'straight jump (no somersault)',
+          touchdownPitchDeg: -12,
+          read: read(48, 'L'),
+        }),
+      ),
+    ).toBe('straight jump (no somersault) landed, landing error 7.8° RMS, 12° back from square at touchdown');
+    expect(
+      AERIALS_COACH.outcome(
+        report({ ...crash('hand drag', 'hand drag: x'), touchdownPitchDeg: 9, read: read(402) }),
+      ),
+    ).toBe('fT, still a crash: hand drag, 9° past square at touchdown');
+  });
+
   it('scores a landing before a crash, keeping the code, then the squarer', () => {
     const landed = report({ landingCost: 0.5 });
     const crashed = report({ ...crash('hand drag', 'x'), touchdownPitchDeg: 1 });
