@@ -162,7 +162,7 @@ describe('refining an aerial jump in a browser', () => {
     expect(windowText).toMatch(/window/);
     // the late landing costs as much as no landing (a crash); the best time lands
     expect(await page.getByTestId('optimizer-before').textContent()).toMatch(
-      /^8\.060 s: E² 9\.870 rad² \(180\.0° RMS landing error\)$/,
+      /^8\.060 s: E² 9\.870 rad² \(no landing: a crash costs as much\)$/,
     );
     const after = (await page.getByTestId('optimizer-after').textContent())!;
     const best = Number(after.match(/^(\d\.\d{3}) s: E² /)![1]);

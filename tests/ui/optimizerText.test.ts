@@ -1,7 +1,7 @@
 /** The optimizer panel's sentences: the timing window in ms, a one-sample window, the cost as RMS degrees. */
 import { describe, expect, it } from 'vitest';
 import { costText, isApplied, windowText } from '../../src/ui/optimizer/optimizerText';
-import { METRIC_WORDS } from '../../src/ui/optimizer/metricWords';
+import { METRIC_WORDS, NO_LANDING_COST } from '../../src/ui/optimizer/metricWords';
 
 /** rad: the window's tolerance of both sports */
 const FIVE = (5 * Math.PI) / 180;
@@ -63,5 +63,11 @@ describe('the optimizer’s "Applied"', () => {
     expect(METRIC_WORDS.aerials.costText(((10 * Math.PI) / 180) ** 2)).toBe(
       '0.0305 rad² (10.0° RMS landing error)',
     );
+    // a crash is the worst cost, told as such (not as a 180° landing error)
+    expect(NO_LANDING_COST).toBe(engineOf('aerials').metric.worst);
+    expect(METRIC_WORDS.aerials.costText(engineOf('aerials').metric.worst)).toBe(
+      '9.870 rad² (no landing: a crash costs as much)',
+    );
+    expect(METRIC_WORDS.aerials.costText(3)).toBe('3.000 rad² (99.2° RMS landing error)');
   });
 });

@@ -263,13 +263,19 @@ export function aerialsCandidates(events: readonly EngineEvent[], r: AerialsRepo
         retime(landing, -0.05),
         retime(landing, -0.1),
       ]);
-    case 'twisted':
+    case 'twisted': {
+      // a twisting take-off's x turns the waist (+ the chest to the left): which way adds to the
+      // twist depends on its sense, so both are tried
+      const twistingTakeoff = takeoff >= 0 && events[takeoff].action.startsWith('takeoff-twist');
       return distinct([
         retime(twist, -0.05),
         retime(twist, 0.05),
+        twistingTakeoff ? repoint(takeoff, 0.1, 0, 'turn the waist further left at the take-off') : null,
+        twistingTakeoff ? repoint(takeoff, -0.1, 0, 'turn the waist further right at the take-off') : null,
         retime(landing, -0.05),
         retime(landing, 0.05),
       ]);
+    }
     case 'landing':
       return distinct([
         retime(landing, -0.05),

@@ -20,6 +20,8 @@ export interface MetricWords {
 const FIVE_DEGREES = (5 * Math.PI) / 180;
 
 const DEG = 180 / Math.PI;
+/** rad²: aerials' cost of a jump that does not land (src/sports/aerials/analysis.ts NO_LANDING_COST) */
+export const NO_LANDING_COST = Math.PI * Math.PI;
 const rad2 = (cost: number) => (cost < 0.1 ? cost.toFixed(4) : cost.toFixed(3));
 
 export const METRIC_WORDS: Readonly<Record<SportId, MetricWords>> = {
@@ -37,7 +39,12 @@ export const METRIC_WORDS: Readonly<Record<SportId, MetricWords>> = {
       "E²: the mean of the squared angle between the skier's long axis and the snow's normal from the first " +
       'touch of the snow to the end of the landing area, in rad² (lower is a cleaner landing); its square ' +
       'root is the landing error, in ° RMS.',
-    costText: (cost) => `${rad2(cost)} rad² (${(Math.sqrt(cost) * DEG).toFixed(1)}° RMS landing error)`,
+    // a crash costs as much as no landing (the engine's NO_LANDING_COST, pi^2): it is told as that,
+    // not as the 180 deg its root would read as
+    costText: (cost) =>
+      cost >= NO_LANDING_COST
+        ? `${rad2(cost)} rad² (no landing: a crash costs as much)`
+        : `${rad2(cost)} rad² (${(Math.sqrt(cost) * DEG).toFixed(1)}° RMS landing error)`,
     windowTolerance: FIVE_DEGREES,
   },
 };

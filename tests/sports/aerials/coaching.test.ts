@@ -191,6 +191,22 @@ describe('aerials coaching', () => {
     // a back jump past square: less arch is a larger x
     const back = aerialsCandidates(EVENTS, report({ touchdownPitchDeg: -30, read: read(-400, 'L') }));
     expect(back.find((c) => c.words.startsWith('start less rotation'))!.events[2].x).toBeCloseTo(0.7, 9);
+    // off a whole twist: the twist's press, and a twisting take-off's waist both ways
+    const twisting = EVENTS.map((e, i) =>
+      i === 2 ? { ...e, action: 'takeoff-twist-forward' } : i === 3 ? { ...e, action: 'twist' } : e,
+    );
+    expect(
+      aerialsCandidates(twisting, report({ touchdownPitchDeg: 5, read: read(380, 'L', 300) })).map(
+        (c) => c.words,
+      ),
+    ).toEqual([
+      'twist 0.05 s earlier',
+      'twist 0.05 s later',
+      'turn the waist further left at the take-off (takeoff twist fwd at x 0.70, y 0.80)',
+      'turn the waist further right at the take-off (takeoff twist fwd at x 0.50, y 0.80)',
+      'open for the landing 0.05 s earlier',
+      'open for the landing 0.05 s later',
+    ]);
     // no edit past a neighbour: the tuck cannot go 0.1 s later when the landing is 0.06 s after it
     const tight = EVENTS.map((e, i) => (i === 4 ? { ...e, t: 6.34 } : e));
     expect(aerialsCandidates(tight, report({ touchdownPitchDeg: 30 })).map((c) => c.words)).not.toContain(
