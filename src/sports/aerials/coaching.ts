@@ -115,6 +115,12 @@ function squareWords(r: AerialsReport, past: number): string {
   return `${deg(past)} ${side} square`;
 }
 
+/** "Y" to begin a sentence, or for a jump that landed "Landed (25.4° RMS landing error), but y" */
+const landedBut = (r: AerialsReport): string =>
+  r.landed
+    ? `Landed${r.landingErrorDeg === null ? '' : ` (${r.landingErrorDeg.toFixed(1)}° RMS landing error)`}, but y`
+    : 'Y';
+
 /** what folds the jump, by the position held in its last somersault */
 function foldWords(r: AerialsReport): string {
   const last = r.read?.somersaults[r.read.somersaults.length - 1];
@@ -136,22 +142,22 @@ export function aerialsHint(r: AerialsReport): CoachHint & { readonly kind: Aeri
         return `The skier crashed before the take-off (${r.problem ?? r.crash}): hold the in-run crouch and save the take-off for the kicker.`;
       case 'short':
         return (
-          `You arrived ${deg(past)} short of square to the hill ${at}${crashWords(r)}: ` +
+          `${landedBut(r)}ou arrived ${deg(past)} short of square to the hill ${at}${crashWords(r)}: ` +
           (fold
             ? `${fold} earlier or tighter, or open for the landing later.`
             : `start more rotation at the take-off (more ${direction(r) > 0 ? 'waist bend' : 'arch'} on its pad), or open for the landing later.`)
         );
       case 'over':
         return (
-          `You arrived ${deg(past)} past square to the hill ${at}${crashWords(r)}: ` +
+          `${landedBut(r)}ou arrived ${deg(past)} past square to the hill ${at}${crashWords(r)}: ` +
           (fold
             ? `open for the landing earlier, or ${fold} later or looser.`
             : `open for the landing earlier, or start less rotation at the take-off (less ${direction(r) > 0 ? 'waist bend' : 'arch'} on its pad).`)
         );
       case 'leaning-back':
-        return `You landed ${deg(past)} back from square to the hill, in the back seat (${flightWords(r)})${crashWords(r)}: lean further forward at the take-off, or open for the landing later.`;
+        return `${landedBut(r)}ou came down ${deg(past)} back from square to the hill, in the back seat (${flightWords(r)})${crashWords(r)}: lean further forward at the take-off, or open for the landing later.`;
       case 'leaning-forward':
-        return `You landed ${deg(past)} forward of square to the hill (${flightWords(r)})${crashWords(r)}: stay taller at the take-off (less waist bend), or open for the landing earlier.`;
+        return `${landedBut(r)}ou came down ${deg(past)} forward of square to the hill (${flightWords(r)})${crashWords(r)}: stay taller at the take-off (less waist bend), or open for the landing earlier.`;
       case 'twisted': {
         const twist = twistOff(r) ?? 0;
         const roll = r.touchdownRollDeg ?? 0;
@@ -159,7 +165,7 @@ export function aerialsHint(r: AerialsReport): CoachHint & { readonly kind: Aeri
           Math.abs(twist) > TWIST_TOLERANCE_DEG
             ? `${deg(twist)} ${twist < 0 ? 'short of' : 'past'} a whole twist`
             : `tilted ${deg(roll)} to the ${roll > 0 ? 'left' : 'right'}`;
-        return `You came down ${what} ${at}${crashWords(r)}: the skis must land facing down the hill; time the twist so it is done before you open for the landing.`;
+        return `${landedBut(r)}ou came down ${what} ${at}${crashWords(r)}: the skis must land facing down the hill; time the twist so it is done before you open for the landing.`;
       }
       case 'landing':
         return `The rotation was right, ${squareWords(r, past)} ${at}, but the landing was not${crashWords(r)}: change when you stretch for the landing, or how much the hips and knees bend on its pad to absorb it.`;

@@ -133,8 +133,10 @@ describe('aerials coaching', () => {
   });
 
   it('says what a coach would, with the numbers the analysis measured', () => {
-    expect(aerialsHint(report({ touchdownPitchDeg: -40.4, read: read(353) })).words).toBe(
-      'You arrived 40° short of square to the hill at touchdown (353° of somersault, 1.93 s in the air from 38.9 km/h at the take-off): tuck earlier or tighter, or open for the landing later.',
+    expect(
+      aerialsHint(report({ touchdownPitchDeg: -40.4, read: read(353), landingErrorDeg: 25.4 })).words,
+    ).toBe(
+      'Landed (25.4° RMS landing error), but you arrived 40° short of square to the hill at touchdown (353° of somersault, 1.93 s in the air from 38.9 km/h at the take-off): tuck earlier or tighter, or open for the landing later.',
     );
     const over = aerialsHint(
       report({
@@ -147,7 +149,15 @@ describe('aerials coaching', () => {
       'You arrived 26° past square to the hill at touchdown (410° of somersault, 1.93 s in the air from 38.9 km/h at the take-off), and the head touched the snow at 8.31 s (fell forward): open for the landing earlier, or pike later or looser.',
     );
     // a layout's rotation is set at the take-off: a back layout short of square arches more
-    expect(aerialsHint(report({ touchdownPitchDeg: 30, read: read(-330, 'L') })).words).toMatch(
+    expect(
+      aerialsHint(
+        report({
+          ...crash('fell forward', 'fell forward: the head touched the snow at 8.2 s'),
+          touchdownPitchDeg: 30,
+          read: read(-330, 'L'),
+        }),
+      ).words,
+    ).toMatch(
       /^You arrived 30° short of square .*: start more rotation at the take-off \(more arch on its pad\), or open for the landing later\.$/,
     );
     expect(
@@ -162,7 +172,7 @@ describe('aerials coaching', () => {
       /^The rotation was right, 9° past square at touchdown .*a hand drag\): change when you stretch for the landing/,
     );
     expect(aerialsHint(report({ touchdownPitchDeg: 5, read: read(380, 'L', 300) })).words).toMatch(
-      /^You came down 60° short of a whole twist at touchdown/,
+      /^Landed \(7\.8° RMS landing error\), but you came down 60° short of a whole twist at touchdown/,
     );
     expect(aerialsHint(report({})).words).toMatch(
       /^Landed: 7\.8° RMS from square to the hill through the landing area, 5° short of square at touchdown/,
