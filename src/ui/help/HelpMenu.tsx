@@ -1,6 +1,6 @@
 /**
- * The top bar's Help menu: the guided first motion of the sport on screen (again, after it was done or skipped), the
- * keyboard help (`?`), and the projector layout.
+ * The top bar's Help menu: the guided first motion of the sport on screen (again, after it was
+ * done or skipped), the keyboard help (`?`), and the projector layout.
  */
 import { useStore } from 'zustand';
 import { uiStore } from '../../state/uiStore';
