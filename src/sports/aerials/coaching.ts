@@ -194,6 +194,19 @@ function foldIndex(events: readonly EngineEvent[]): number {
   return fold >= 0 ? fold : lastIndex(events, (e) => stageOf(e) === 'aerial' && e.action !== 'twist');
 }
 
+/**
+ * the press that opens out of the fold (a tuck's or pike's next aerial position or stretch for the
+ * landing), which stops the rotation: the landing itself when the fold goes straight into it
+ */
+function openingIndex(events: readonly EngineEvent[], fold: number): number {
+  if (fold < 0 || (events[fold].action !== 'tuck' && events[fold].action !== 'pike')) return -1;
+  for (let i = fold + 1; i < events.length; i++) {
+    const stage = stageOf(events[i]);
+    if (stage === 'landing' || (stage === 'aerial' && events[i].action !== events[fold].action)) return i;
+  }
+  return -1;
+}
+
 /** what a press is called in a coach's sentence */
 function verb(e: EngineEvent): string {
   switch (stageOf(e)) {
@@ -212,12 +225,21 @@ export function aerialsCandidates(events: readonly EngineEvent[], r: AerialsRepo
   const landing = lastIndex(events, (e) => stageOf(e) === 'landing');
   const fold = foldIndex(events);
   const twist = lastIndex(events, (e) => e.action === 'twist');
+  // the opening out of the fold, else the landing: what stops the rotation
+  const found = openingIndex(events, fold);
+  const opening = found >= 0 ? found : landing;
+  // the landing's own press, when it comes after the opening (another bend for the landing)
+  const lastLanding = landing !== opening ? landing : -1;
+  const words = (i: number): string => {
+    if (i === opening && stageOf(events[i]) === 'aerial')
+      return `open out of the ${labelOf(events[fold])} (${labelOf(events[i])})`;
+    if (i === lastLanding && stageOf(events[opening]) === 'landing') return 'bend again for the landing';
+    return verb(events[i]);
+  };
   const retime = (i: number, dt: number): CoachCandidate | null => {
     if (i < 0) return null;
     const edited = retimed(events, i, events[i].t + dt);
-    return (
-      edited && { words: `${verb(events[i])} ${seconds(dt)} ${dt < 0 ? 'earlier' : 'later'}`, events: edited }
-    );
+    return edited && { words: `${words(i)} ${seconds(dt)} ${dt < 0 ? 'earlier' : 'later'}`, events: edited };
   };
   const repoint = (i: number, dx: number, dy: number, words: string): CoachCandidate | null => {
     if (i < 0) return null;
@@ -244,14 +266,16 @@ export function aerialsCandidates(events: readonly EngineEvent[], r: AerialsRepo
         retime(fold, -0.05),
         retime(fold, -0.1),
         foldIsTuckOrPike ? repoint(fold, 0, -0.25, `${labelOf(events[fold])} tighter and faster`) : null,
-        retime(landing, 0.05),
-        retime(landing, 0.1),
+        retime(opening, 0.05),
+        retime(opening, 0.1),
+        retime(lastLanding, 0.05),
         repoint(takeoff, 0.1 * sense, 0, 'start more rotation at the take-off'),
       ]);
     case 'over':
       return distinct([
-        retime(landing, -0.05),
-        retime(landing, -0.1),
+        retime(opening, -0.05),
+        retime(opening, -0.1),
+        retime(lastLanding, -0.05),
         retime(fold, 0.05),
         retime(fold, 0.1),
         foldIsTuckOrPike ? repoint(fold, 0, 0.25, `${labelOf(events[fold])} looser and slower`) : null,
@@ -293,10 +317,12 @@ export function aerialsCandidates(events: readonly EngineEvent[], r: AerialsRepo
       ]);
     case 'landed':
       return distinct([
-        retime(landing, -0.02),
-        retime(landing, 0.02),
-        retime(landing, -0.05),
-        retime(landing, 0.05),
+        retime(opening, -0.02),
+        retime(opening, 0.02),
+        retime(opening, -0.05),
+        retime(opening, 0.05),
+        retime(lastLanding, -0.05),
+        retime(lastLanding, 0.05),
       ]);
   }
 }

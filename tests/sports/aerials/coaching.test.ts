@@ -217,6 +217,27 @@ describe('aerials coaching', () => {
       'open for the landing 0.05 s earlier',
       'open for the landing 0.05 s later',
     ]);
+    // a double that opens out of its tuck (a twist's straight body) before the landing: the opening
+    // is what stops the rotation
+    const double: EngineEvent[] = [
+      { t: 0, action: 'start-big', x: 0, y: 0.3 },
+      { t: 6.137, action: 'crouch-arms-up', x: 0, y: 0 },
+      { t: 6.45, action: 'takeoff-forward', x: 0.43, y: 0 },
+      { t: 7.218, action: 'tuck', x: 0, y: 0.1 },
+      { t: 9.792, action: 'twist', x: 0, y: 0.2 },
+      { t: 10.001, action: 'landing', x: 0.4, y: 0.5 },
+    ];
+    expect(
+      aerialsCandidates(double, report({ touchdownPitchDeg: 30, read: read(760) })).map((c) => c.words),
+    ).toEqual([
+      'open out of the tuck (twist) 0.05 s earlier',
+      'open out of the tuck (twist) 0.10 s earlier',
+      'open for the landing 0.05 s earlier',
+      'tuck 0.05 s later',
+      'tuck 0.10 s later',
+      'tuck looser and slower (tuck at x 0.00, y 0.35)',
+      'start less rotation at the take-off (takeoff forward at x 0.33, y 0.00)',
+    ]);
     // no edit past a neighbour: the tuck cannot go 0.1 s later when the landing is 0.06 s after it
     const tight = EVENTS.map((e, i) => (i === 4 ? { ...e, t: 6.34 } : e));
     expect(aerialsCandidates(tight, report({ touchdownPitchDeg: 30 })).map((c) => c.words)).not.toContain(
