@@ -27,6 +27,8 @@ export const SIDEWAYS_TOLERANCE_DEG = 15;
 export const TWIST_TOLERANCE_DEG = 45;
 /** deg of somersault below which a jump is an upright one (no somersault to come round) */
 const UPRIGHT_JUMP_DEG = 180;
+/** deg: a crash's angle from square at touchdown is scored in steps of this */
+export const CRASH_STEP_DEG = 5;
 /** rad^2: the worst landing cost (as the analysis's NO_LANDING_COST, repeated to stay engine-free) */
 const WORST_COST = Math.PI * Math.PI;
 
@@ -121,9 +123,20 @@ const landedBut = (r: AerialsReport): string =>
     ? `Landed${r.landingErrorDeg === null ? '' : ` (${r.landingErrorDeg.toFixed(1)}° RMS landing error)`}, but y`
     : 'Y';
 
+/** a somersault of the jump has a twist in it (its take-off twisted the waist) */
+const twisting = (r: AerialsReport): boolean => !!r.read?.somersaults.some((s) => s.halfTwists > 0);
+
+/** the take-off pad that sets the rotation: its waist bend, or (a twisting jump) the take-off itself */
+const takeoffWords = (r: AerialsReport, more: boolean): string =>
+  twisting(r)
+    ? `${more ? 'more' : 'less'} rotation at the take-off`
+    : `${more ? 'more' : 'less'} rotation at the take-off (${more ? 'more' : 'less'} ${direction(r) > 0 ? 'waist bend' : 'arch'} on its pad)`;
+
 /** what folds the jump, by the position held in its last somersault */
 function foldWords(r: AerialsReport): string {
   const last = r.read?.somersaults[r.read.somersaults.length - 1];
+  // a twisting somersault is done straight: no fold to time
+  if (twisting(r)) return '';
   if (last?.position === 'T') return 'tuck';
   if (last?.position === 'P') return 'pike';
   return '';
@@ -145,14 +158,14 @@ export function aerialsHint(r: AerialsReport): CoachHint & { readonly kind: Aeri
           `${landedBut(r)}ou arrived ${deg(past)} short of square to the hill ${at}${crashWords(r)}: ` +
           (fold
             ? `${fold} earlier or tighter, or open for the landing later.`
-            : `start more rotation at the take-off (more ${direction(r) > 0 ? 'waist bend' : 'arch'} on its pad), or open for the landing later.`)
+            : `start ${takeoffWords(r, true)}, or open for the landing later.`)
         );
       case 'over':
         return (
           `${landedBut(r)}ou arrived ${deg(past)} past square to the hill ${at}${crashWords(r)}: ` +
           (fold
             ? `open for the landing earlier, or ${fold} later or looser.`
-            : `open for the landing earlier, or start less rotation at the take-off (less ${direction(r) > 0 ? 'waist bend' : 'arch'} on its pad).`)
+            : `open for the landing earlier, or start ${takeoffWords(r, false)}.`)
         );
       case 'leaning-back':
         return `${landedBut(r)}ou came down ${deg(past)} back from square to the hill, in the back seat (${flightWords(r)})${crashWords(r)}: lean further forward at the take-off, or open for the landing later.`;
@@ -251,6 +264,8 @@ export function aerialsCandidates(events: readonly EngineEvent[], r: AerialsRepo
   };
   // the take-off's x bends the waist forward (+) or arches it (-): more rotation in the jump's sense
   const sense = direction(r) < 0 ? -1 : 1;
+  // a twisting take-off's x twists the waist instead: it does not set the somersault's rotation
+  const bendingTakeoff = takeoff >= 0 && !events[takeoff].action.startsWith('takeoff-twist');
   const foldIsTuckOrPike = fold >= 0 && (events[fold].action === 'tuck' || events[fold].action === 'pike');
   switch (kind) {
     case 'no-takeoff':
@@ -269,7 +284,7 @@ export function aerialsCandidates(events: readonly EngineEvent[], r: AerialsRepo
         retime(opening, 0.05),
         retime(opening, 0.1),
         retime(lastLanding, 0.05),
-        repoint(takeoff, 0.1 * sense, 0, 'start more rotation at the take-off'),
+        bendingTakeoff ? repoint(takeoff, 0.1 * sense, 0, 'start more rotation at the take-off') : null,
       ]);
     case 'over':
       return distinct([
@@ -279,7 +294,7 @@ export function aerialsCandidates(events: readonly EngineEvent[], r: AerialsRepo
         retime(fold, 0.05),
         retime(fold, 0.1),
         foldIsTuckOrPike ? repoint(fold, 0, 0.25, `${labelOf(events[fold])} looser and slower`) : null,
-        repoint(takeoff, -0.1 * sense, 0, 'start less rotation at the take-off'),
+        bendingTakeoff ? repoint(takeoff, -0.1 * sense, 0, 'start less rotation at the take-off') : null,
       ]);
     case 'leaning-back':
       return distinct([
@@ -330,16 +345,18 @@ export function aerialsCandidates(events: readonly EngineEvent[], r: AerialsRepo
 /**
  * How good a jump is, lower better: landed before crashed before no take-off at all, then keeping
  * the jump it was (its code), then how square it came down: the landing cost of a landing (rad²,
- * the optimizer's metric), the touchdown's angle from square squared for a crash (a crash ends
- * the landing early, its cost until then says little).
+ * the optimizer's metric), for a crash the touchdown's angle from square (in and out of the side
+ * plane) in whole CRASH_STEP_DEG, squared (a crash ends the landing early, its cost until then
+ * says little, and a change that leaves the crash a degree squarer is no advice).
  */
 export function aerialsScore(r: AerialsReport, original: AerialsReport): number {
   const code = original.code !== null && r.code !== original.code ? 10 : 0;
   if (r.airTime === null) return 300 + code;
   if (r.landed) return code + (r.landingCost ?? WORST_COST);
-  const pitch = ((r.touchdownPitchDeg ?? 180) * Math.PI) / 180;
-  const roll = ((r.touchdownRollDeg ?? 0) * Math.PI) / 180;
-  return 100 + code + pitch * pitch + roll * roll;
+  // whole steps of CRASH_STEP_DEG: a crash a degree or two squarer is no better advice
+  const off = Math.hypot(r.touchdownPitchDeg ?? 180, r.touchdownRollDeg ?? 0);
+  const stepped = ((Math.round(off / CRASH_STEP_DEG) * CRASH_STEP_DEG * Math.PI) / 180) ** 2;
+  return 100 + code + stepped;
 }
 
 /** "fT landed, landing error 7.8° RMS, …", "fT, still a crash: hand drag, 9° past square at touchdown"; a jump without a code by its name */

@@ -238,6 +238,29 @@ describe('aerials coaching', () => {
       'tuck looser and slower (tuck at x 0.00, y 0.35)',
       'start less rotation at the take-off (takeoff forward at x 0.33, y 0.00)',
     ]);
+    // a twisting jump: its take-off's x twists the waist, so it is not tried for the rotation, and
+    // the hint names no fold
+    const twistingRead: JumpRead = {
+      ...read(-667, 'P'),
+      somersaults: [
+        { position: 'L', halfTwists: 2, token: null },
+        { position: 'P', halfTwists: 2, token: null },
+      ],
+    };
+    const bff = report({
+      ...crash('fell forward', 'fell forward: the head touched the snow at 10.43 s'),
+      touchdownPitchDeg: -34,
+      read: twistingRead,
+    });
+    const twistEvents = EVENTS.map((e, i) =>
+      i === 2 ? { ...e, action: 'takeoff-twist-backward' } : i === 3 ? { ...e, action: 'layout' } : e,
+    );
+    expect(
+      aerialsCandidates(twistEvents, bff).some((c) => c.words.includes('rotation at the take-off')),
+    ).toBe(false);
+    expect(aerialsHint(bff).words).toMatch(
+      /: open for the landing earlier, or start less rotation at the take-off\.$/,
+    );
     // no edit past a neighbour: the tuck cannot go 0.1 s later when the landing is 0.06 s after it
     const tight = EVENTS.map((e, i) => (i === 4 ? { ...e, t: 6.34 } : e));
     expect(aerialsCandidates(tight, report({ touchdownPitchDeg: 30 })).map((c) => c.words)).not.toContain(
@@ -278,6 +301,10 @@ describe('aerials coaching', () => {
     );
     expect(aerialsScore(crashed, landed)).toBeLessThan(
       aerialsScore(report({ airTime: null, read: null }), landed),
+    );
+    // a crash a degree squarer is no better: no advice for that
+    expect(aerialsScore(report({ ...crash('fell forward', 'x'), touchdownPitchDeg: 34 }), landed)).toBe(
+      aerialsScore(report({ ...crash('fell forward', 'x'), touchdownPitchDeg: 33 }), landed),
     );
   });
 
