@@ -163,6 +163,7 @@ describe('the guided first dive', () => {
       'fT front tuck, small kicker',
       'bL back layout, small kicker',
       'fPP front pike-pike, big kicker',
+      'bPP back pike-pike, big kicker',
     ]);
     await menu.getByRole('button', { name: 'fT front tuck, small kicker' }).click();
     await expect.poll(() => page.locator('.pad-mark').count()).toBe(FRONT_TUCK.motion.events.length);

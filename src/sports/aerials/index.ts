@@ -99,7 +99,7 @@ export const AERIALS: SportDefinition<AerialsEnvironment, AerialsActionId> = {
     pending: THESIS_JUMPS.filter((code) => !AERIALS_GALLERY_SLOTS.some((s) => s.code === code && !s.bad)),
   },
   // the straight jump first (tests/sports/aerials/skierHelpers.ts STRAIGHT_JUMP: no somersault,
-  // landed), then the gallery's three jumps
+  // landed), then four of the gallery's jumps
   presets: {
     dir: 'presets/aerials',
     list: [
@@ -107,6 +107,7 @@ export const AERIALS: SportDefinition<AerialsEnvironment, AerialsActionId> = {
       { name: 'front-tuck', title: 'fT front tuck, small kicker' },
       { name: 'back-layout', title: 'bL back layout, small kicker' },
       { name: 'front-pike-pike', title: 'fPP front pike-pike, big kicker' },
+      { name: 'back-pike-pike', title: 'bPP back pike-pike, big kicker' },
     ],
     guidedNote: 'on the small kicker at half speed',
     guided: 'first-jump',
