@@ -48,6 +48,34 @@ export interface FigureSpec {
   readonly bones: readonly (readonly [string, string])[];
 }
 
+/**
+ * The part of a stick figure every athlete of the project has alike: head, trunk and arms (a sport's
+ * figure lists these points and bones first, in this order, then its own legs: feet or skis).
+ */
+export const HUMAN_FIGURE: FigureSpec = {
+  points: [
+    ['head', 'neck', 'sphere'],
+    ['neck', 'neck', 'pivot'],
+    ['waist', 'waist', 'pivot'],
+    ['shoulderL', 'shoulderL', 'pivot'],
+    ['elbowL', 'elbowL', 'pivot'],
+    ['handL', 'elbowL', 'end'],
+    ['shoulderR', 'shoulderR', 'pivot'],
+    ['elbowR', 'elbowR', 'pivot'],
+    ['handR', 'elbowR', 'end'],
+  ],
+  bones: [
+    ['head', 'neck'],
+    ['neck', 'waist'],
+    ['neck', 'shoulderL'],
+    ['shoulderL', 'elbowL'],
+    ['elbowL', 'handL'],
+    ['neck', 'shoulderR'],
+    ['shoulderR', 'elbowR'],
+    ['elbowR', 'handR'],
+  ],
+};
+
 /** What a sport brings to its gallery's build: its words for the manifest, its figure, its fields. */
 export interface SportGalleryBuild<
   S extends SportId = SportId,

@@ -52,6 +52,30 @@ async function nextAsk(page: Page, after: string | null): Promise<{ kind: string
   };
 }
 
+/**
+ * Presses only where the guide shows, from its first ask to its result: each time the highlighted
+ * pad is the one the panel names and the only one with the ring, and the press is at the ring's
+ * centre. Returns how many presses it made.
+ */
+async function followTheGuide(page: Page): Promise<number> {
+  let ask = await nextAsk(page, null);
+  let presses = 0;
+  while (ask.kind === 'press') {
+    const named = await page.getByTestId('guide-pad').textContent();
+    const guided = page.locator('.pad-guided');
+    expect(await guided.count()).toBe(1);
+    expect(await guided.getAttribute('aria-label')).toBe(named);
+    const ring = await page
+      .getByTestId('guide-mark')
+      .evaluate((el) => ({ x: el.getBoundingClientRect().x, y: el.getBoundingClientRect().y }));
+    await page.mouse.click(ring.x, ring.y);
+    presses++;
+    ask = await nextAsk(page, ask.text);
+  }
+  expect(ask.kind).toBe('result');
+  return presses;
+}
+
 /** the first test's page, once the guide is skipped */
 let returning: AppPage | undefined;
 afterAll(async () => {
@@ -66,23 +90,7 @@ describe('the guided first dive', () => {
     expect(await kind(page)).toBe('offer');
     await panel(page).getByRole('button', { name: 'Guide my first dive' }).click();
 
-    let ask = await nextAsk(page, null);
-    let presses = 0;
-    while (ask.kind === 'press') {
-      // the highlighted pad is the one the panel names, and only it has the ring
-      const named = await page.getByTestId('guide-pad').textContent();
-      const guided = page.locator('.pad-guided');
-      expect(await guided.count()).toBe(1);
-      expect(await guided.getAttribute('aria-label')).toBe(named);
-      // the ring's centre, where the user presses
-      const ring = await page
-        .getByTestId('guide-mark')
-        .evaluate((el) => ({ x: el.getBoundingClientRect().x, y: el.getBoundingClientRect().y }));
-      await page.mouse.click(ring.x, ring.y);
-      presses++;
-      ask = await nextAsk(page, ask.text);
-    }
-    expect(ask.kind).toBe('result');
+    const presses = await followTheGuide(page);
     expect(presses).toBe(FIRST_DIVE.motion.events.length);
 
     const s = divingState(await sessionState(page));
@@ -176,20 +184,7 @@ describe('the guided first dive', () => {
     // the Help menu's guide is the sport's: a first jump, pressed only where it shows
     await page.getByText('Help', { exact: true }).click();
     await page.getByRole('button', { name: 'Guided first jump' }).click();
-    let ask = await nextAsk(page, null);
-    let presses = 0;
-    while (ask.kind === 'press') {
-      expect(await page.getByTestId('guide-pad').textContent()).toBe(
-        await page.locator('.pad-guided').getAttribute('aria-label'),
-      );
-      const ring = await page
-        .getByTestId('guide-mark')
-        .evaluate((el) => ({ x: el.getBoundingClientRect().x, y: el.getBoundingClientRect().y }));
-      await page.mouse.click(ring.x, ring.y);
-      presses++;
-      ask = await nextAsk(page, ask.text);
-    }
-    expect(ask.kind).toBe('result');
+    const presses = await followTheGuide(page);
     expect(presses).toBe(FIRST_JUMP.motion.events.length);
     const s = await sessionState(page);
     expect(await page.evaluate(() => window.__ap!.offline().history.present)).toEqual(

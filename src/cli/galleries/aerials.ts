@@ -6,7 +6,7 @@
  */
 import { jumpDifficulty, jumpName, parseJumpCode } from '../../sports/aerials/jumpCatalog';
 import type { AerialsGalleryEntry } from '../../ui/gallery/sports/aerials';
-import { round, type SportGalleryBuild } from '../galleryBuild';
+import { HUMAN_FIGURE, round, type SportGalleryBuild } from '../galleryBuild';
 
 const jumpCode = (code: string) => {
   const parsed = parseJumpCode(code);
@@ -19,15 +19,7 @@ export const AERIALS_GALLERY_BUILD: SportGalleryBuild<'aerials', AerialsGalleryE
     "The thesis's aerial jumps authored so far with the app's actions, simulated from their motion files; written by npm run gallery",
   figure: {
     points: [
-      ['head', 'neck', 'sphere'],
-      ['neck', 'neck', 'pivot'],
-      ['waist', 'waist', 'pivot'],
-      ['shoulderL', 'shoulderL', 'pivot'],
-      ['elbowL', 'elbowL', 'pivot'],
-      ['handL', 'elbowL', 'end'],
-      ['shoulderR', 'shoulderR', 'pivot'],
-      ['elbowR', 'elbowR', 'pivot'],
-      ['handR', 'elbowR', 'end'],
+      ...HUMAN_FIGURE.points,
       ['hipL', 'hipL', 'pivot'],
       ['kneeL', 'kneeL', 'pivot'],
       ['bootL', 'kneeL', 'end'],
@@ -40,14 +32,7 @@ export const AERIALS_GALLERY_BUILD: SportGalleryBuild<'aerials', AerialsGalleryE
       ['tailR', 'kneeR', 'back'],
     ],
     bones: [
-      ['head', 'neck'],
-      ['neck', 'waist'],
-      ['neck', 'shoulderL'],
-      ['shoulderL', 'elbowL'],
-      ['elbowL', 'handL'],
-      ['neck', 'shoulderR'],
-      ['shoulderR', 'elbowR'],
-      ['elbowR', 'handR'],
+      ...HUMAN_FIGURE.bones,
       ['waist', 'hipL'],
       ['hipL', 'kneeL'],
       ['kneeL', 'bootL'],

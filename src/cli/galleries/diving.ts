@@ -6,22 +6,14 @@
  */
 import { degreeOfDifficulty, diveName, parseDiveCode } from '../../analysis/diveCatalog';
 import type { DivingGalleryEntry } from '../../ui/gallery/sports/diving';
-import { round, type SportGalleryBuild } from '../galleryBuild';
+import { HUMAN_FIGURE, round, type SportGalleryBuild } from '../galleryBuild';
 
 export const DIVING_GALLERY_BUILD: SportGalleryBuild<'diving', DivingGalleryEntry> = {
   about:
     "The thesis's platform dives and its deliberately bad entry (figure 5.6), simulated from their motion files; written by npm run gallery",
   figure: {
     points: [
-      ['head', 'neck', 'sphere'],
-      ['neck', 'neck', 'pivot'],
-      ['waist', 'waist', 'pivot'],
-      ['shoulderL', 'shoulderL', 'pivot'],
-      ['elbowL', 'elbowL', 'pivot'],
-      ['handL', 'elbowL', 'end'],
-      ['shoulderR', 'shoulderR', 'pivot'],
-      ['elbowR', 'elbowR', 'pivot'],
-      ['handR', 'elbowR', 'end'],
+      ...HUMAN_FIGURE.points,
       ['hipL', 'hipL', 'pivot'],
       ['kneeL', 'kneeL', 'pivot'],
       ['ankleL', 'ankleL', 'pivot'],
@@ -32,14 +24,7 @@ export const DIVING_GALLERY_BUILD: SportGalleryBuild<'diving', DivingGalleryEntr
       ['toeR', 'ankleR', 'end'],
     ],
     bones: [
-      ['head', 'neck'],
-      ['neck', 'waist'],
-      ['neck', 'shoulderL'],
-      ['shoulderL', 'elbowL'],
-      ['elbowL', 'handL'],
-      ['neck', 'shoulderR'],
-      ['shoulderR', 'elbowR'],
-      ['elbowR', 'handR'],
+      ...HUMAN_FIGURE.bones,
       ['waist', 'hipL'],
       ['hipL', 'kneeL'],
       ['kneeL', 'ankleL'],
