@@ -6,7 +6,7 @@
  * the same in the words of the optimizer panel (text). With --workers above 1 the
  * samples run on that many worker threads (the same result).
  */
-import { settingOf } from '../sports';
+import { settingOf, sportOf } from '../sports';
 import { engineOf } from '../sports/engines';
 import { readFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
@@ -14,7 +14,6 @@ import { MotionError, parseMotionJson } from '../motion/document';
 import { optimizeEvent, type Parameter } from '../analysis/optimize';
 import { nodeOptimizerPool } from '../worker/optimizerNode';
 import { valueText, windowText } from '../ui/optimizer/optimizerText';
-import { METRIC_WORDS } from '../ui/optimizer/metricWords';
 
 function fail(message: string): never {
   process.stderr.write(`optimize: ${message}\n`);
@@ -79,7 +78,7 @@ else {
 }
 // deg: both sports' costs are a mean squared angle (rad²): its root, as the card and panel tell it
 const rmsAngle = (cost: number) => (Math.sqrt(cost) * 180) / Math.PI;
-const words = METRIC_WORDS[doc.sport];
+const words = sportOf(doc.sport).metric;
 process.stdout.write(
   JSON.stringify({
     event: index,

@@ -87,6 +87,30 @@ export interface SportWords {
   readonly environment: string;
   /** the moment the motion is judged by, to watch for ("the entry", "the landing") */
   readonly impact: string;
+  /** the live figures the HUD shows between the time and the rotation, in this order */
+  readonly figures: readonly HudFigure[];
+}
+
+/** One live number of the HUD: which of the worker's measures, under what label, in which unit. */
+export interface HudFigure {
+  readonly label: string;
+  /** the LiveStats field: the centre of mass's height above the sport's reference level, or its speed */
+  readonly measure: 'comHeight' | 'speed';
+  readonly unit: 'm' | 'm/s' | 'km/h';
+}
+
+/**
+ * The optimizer's metric in the sport's words (its engine's SportMetric takes the label and the
+ * tolerance from here): the symbol the panel writes before a cost, what it measures, and a cost
+ * told with the angle or distance it amounts to.
+ */
+export interface MetricWords {
+  readonly label: string;
+  readonly symbol: string;
+  readonly meaning: string;
+  readonly costText: (cost: number) => string;
+  /** in the cost's root's unit (rad, m): the timing window holds the values whose cost is within its square of the best */
+  readonly windowTolerance: number;
 }
 
 /** A preset ("try this"): a motion to make on the pads, a sentence per press (src/motion/preset.ts). */
@@ -125,6 +149,8 @@ export interface SportDefinition<Env = unknown, ActionId extends string = string
   readonly actions: readonly SportAction<ActionId>[];
   /** the actions a motion may start with, at t = 0 */
   readonly startActions: readonly ActionId[];
+  /** where on its pad the start is pressed when Start comes before any start action ([0,1]^2) */
+  readonly startPoint: { readonly x: number; readonly y: number };
   /**
    * why this sequence of actions cannot be simulated, as "event 2: ..." (null when it can); with
    * the environment, also what the environment rules out (aerials: a start for the other kicker)
@@ -132,6 +158,7 @@ export interface SportDefinition<Env = unknown, ActionId extends string = string
   readonly sequenceProblem: (ids: readonly string[], environment?: Env) => string | null;
   readonly landmarks: Landmarks;
   readonly words: SportWords;
+  readonly metric: MetricWords;
   readonly cameras: readonly CameraFraming[];
   readonly gallery: SportGallery;
   readonly presets: SportPresets;

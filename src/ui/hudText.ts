@@ -1,11 +1,10 @@
 /**
- * The HUD's numbers in words, in each sport's own figures: time, the centre of mass's height (a
- * diver's above the water, a skier's above the table) or a skier's speed in km/h, rotation in half
- * turns and degrees, the action and the phase.
+ * The HUD's numbers in words: time, the live figures each sport names in its definition (a height
+ * above its reference level, a speed, in its units), rotation in half turns and degrees, the
+ * action and the phase.
  */
 import type { LiveStats } from '../worker/protocol';
-import type { SportDefinition } from '../sports/sport';
-import type { SportId } from '../sports';
+import type { HudFigure, SportDefinition } from '../sports/sport';
 
 export interface HudLine {
   readonly label: string;
@@ -20,25 +19,16 @@ export function rotationText(degrees: number, positive: string, negative: string
   return `${halves.toFixed(1)} half turns (${deg}°${direction})`;
 }
 
-const metres = (v: number) => (Number.isFinite(v) ? `${v.toFixed(2)} m` : '–');
-/** km/h from m/s: how skiers' speeds are told */
-const kmh = (v: number) => (Number.isFinite(v) ? `${(v * 3.6).toFixed(1)} km/h` : '–');
+/** A value in SI units (m, m/s) as each unit is told: km/h to a tenth, m and m/s to a hundredth. */
+const UNIT_TEXT: Readonly<Record<HudFigure['unit'], (v: number) => string>> = {
+  m: (v) => `${v.toFixed(2)} m`,
+  'm/s': (v) => `${v.toFixed(2)} m/s`,
+  'km/h': (v) => `${(v * 3.6).toFixed(1)} km/h`,
+};
 
-/** The live figures each sport shows between the time and the rotation, in its words and units. */
-const SPORT_FIGURES: Readonly<Record<SportId, readonly ((s: LiveStats) => HudLine)[]>> = {
-  diving: [(s) => ({ label: 'COM height', value: metres(s.comHeight) })],
-  aerials: [
-    (s) => ({ label: 'speed', value: kmh(s.speed) }),
-    (s) => ({ label: 'height above the table', value: metres(s.comHeight) }),
-  ],
-  halfpipe: [
-    (s) => ({ label: 'speed', value: kmh(s.speed) }),
-    (s) => ({ label: 'height above the lip', value: metres(s.comHeight) }),
-  ],
-  playground: [
-    (s) => ({ label: 'speed', value: Number.isFinite(s.speed) ? `${s.speed.toFixed(2)} m/s` : '–' }),
-    (s) => ({ label: 'COM height', value: metres(s.comHeight) }),
-  ],
+const figureLine = (figure: HudFigure, s: LiveStats): HudLine => {
+  const v = s[figure.measure];
+  return { label: figure.label, value: Number.isFinite(v) ? UNIT_TEXT[figure.unit](v) : '–' };
 };
 
 /**
@@ -59,7 +49,7 @@ export function hudLines(stats: LiveStats | null, standing: boolean, sport: Spor
   const label = (id: string | null) => (id && sport.actions.find((a) => a.id === id)?.label) ?? '–';
   return [
     { label: 'time', value: `${s.time.toFixed(2)} s` },
-    ...SPORT_FIGURES[sport.id as SportId].map((figure) => figure(s)),
+    ...sport.words.figures.map((figure) => figureLine(figure, s)),
     { label: 'somersaults', value: rotationText(s.somersaultDegrees, 'forward', 'back') },
     { label: 'twists', value: rotationText(s.twistDegrees, 'anticlockwise', 'clockwise') },
     { label: 'action', value: label(s.action) },

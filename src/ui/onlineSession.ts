@@ -28,19 +28,6 @@ import { venueOf } from '../view';
 
 /** ms one Step advances: two frames, about one display frame at 1x */
 export const STEP_MS = 16;
-/**
- * Where on its pad the start a motion begins with when Start is pressed before any start action:
- * a diver stands in the middle of the lean, arms down; a skier starts from the lowest start (the
- * single's, the gentlest first jump), arms low
- */
-export const DEFAULT_START_POINT: Readonly<Record<SportId, PadPoint>> = {
-  diving: { x: 0.5, y: 0 },
-  aerials: { x: 0, y: 0.3 },
-  // a playground starts standing (Stand has no x or y)
-  playground: { x: 0.5, y: 0.5 },
-  // a rider starts in the crouch untwisted, balanced over the board's middle
-  halfpipe: { x: 0, y: 0.5 },
-};
 /** s of frames kept for the view (a dive is shorter; the ring bounds memory either way) */
 const FRAME_SECONDS = 65;
 
@@ -125,7 +112,7 @@ export class OnlineSessionDriver {
     const action =
       sport.startActions.find((id) => sport.sequenceProblem([id], setting.environment) === null) ??
       sport.startActions[0];
-    const p = this.state.lastPressed[action] ?? DEFAULT_START_POINT[setting.sport];
+    const p = this.state.lastPressed[action] ?? sport.startPoint;
     return { t: 0, action, x: p.x, y: p.y };
   }
 

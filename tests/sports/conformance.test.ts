@@ -83,6 +83,14 @@ describe.each(SPORT_IDS)('the sport %s', (sport) => {
     expect(def.environment.choices.map((c) => c.environment)).toContainEqual(def.environment.initial);
   });
 
+  it('names its metric as its engine does, and gives a start point on the pad and live figures of its own', () => {
+    expect(engine.metric.label).toBe(def.metric.label);
+    expect(engine.metric.windowTolerance).toBe(def.metric.windowTolerance);
+    expect(def.metric.costText(engine.metric.worst)).toMatch(/\d/);
+    for (const u of [def.startPoint.x, def.startPoint.y]) expect(u >= 0 && u <= 1, `${u}`).toBe(true);
+    expect(def.words.figures.length).toBeGreaterThan(0);
+  });
+
   it('schema round trip: any valid document reads back, and serializes to the same text', () => {
     fc.assert(
       fc.property(arbSportMotion(sport), (doc) => {

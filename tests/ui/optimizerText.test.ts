@@ -1,11 +1,11 @@
 /** The optimizer panel's sentences: the timing window in ms, a one-sample window, the cost as RMS degrees. */
 import { describe, expect, it } from 'vitest';
 import { costText, isApplied, windowText } from '../../src/ui/optimizer/optimizerText';
-import { METRIC_WORDS, NO_LANDING_COST } from '../../src/ui/optimizer/metricWords';
+import { NO_LANDING_COST } from '../../src/sports/metricWords';
 
 /** rad: the window's tolerance of both sports */
 const FIVE = (5 * Math.PI) / 180;
-import { SPORT_IDS } from '../../src/sports';
+import { SPORT_IDS, sportOf } from '../../src/sports';
 import { engineOf } from '../../src/sports/engines';
 
 const samples = [0.8, 0.815, 0.83, 0.845, 0.86, 0.875, 0.89, 0.905, 0.92].map((value) => ({
@@ -56,18 +56,18 @@ describe('the optimizer’s "Applied"', () => {
 
   it("names each sport's metric as its engine does, and a landing cost as the landing error it is", () => {
     for (const sport of SPORT_IDS) {
-      expect(METRIC_WORDS[sport].label).toBe(engineOf(sport).metric.label);
-      expect(METRIC_WORDS[sport].windowTolerance).toBe(engineOf(sport).metric.windowTolerance);
+      expect(sportOf(sport).metric.label).toBe(engineOf(sport).metric.label);
+      expect(sportOf(sport).metric.windowTolerance).toBe(engineOf(sport).metric.windowTolerance);
     }
-    expect(METRIC_WORDS.diving.costText(8.229)).toBe(costText(8.229));
-    expect(METRIC_WORDS.aerials.costText(((10 * Math.PI) / 180) ** 2)).toBe(
+    expect(sportOf('diving').metric.costText(8.229)).toBe(costText(8.229));
+    expect(sportOf('aerials').metric.costText(((10 * Math.PI) / 180) ** 2)).toBe(
       '0.0305 rad² (10.0° RMS landing error)',
     );
     // a crash is the worst cost, told as such (not as a 180° landing error)
     expect(NO_LANDING_COST).toBe(engineOf('aerials').metric.worst);
-    expect(METRIC_WORDS.aerials.costText(engineOf('aerials').metric.worst)).toBe(
+    expect(sportOf('aerials').metric.costText(engineOf('aerials').metric.worst)).toBe(
       '9.870 rad² (no landing: a crash costs as much)',
     );
-    expect(METRIC_WORDS.aerials.costText(3)).toBe('3.000 rad² (99.2° RMS landing error)');
+    expect(sportOf('aerials').metric.costText(3)).toBe('3.000 rad² (99.2° RMS landing error)');
   });
 });

@@ -34,8 +34,9 @@ import { buildSite, type AerialSite } from './site';
 import { HIP_RANGE, WAIST_RANGE } from './skier';
 import type { KickerSize } from './data/site';
 
-/** rad^2: the cost of a jump that never lands (worse than any landing: E <= pi) */
-export const NO_LANDING_COST = Math.PI * Math.PI;
+import { NO_LANDING_COST } from '../metricWords';
+
+export { NO_LANDING_COST };
 
 /** The kinds of problem a jump can have, as data (the seam's SportProblem.kind). */
 export const JUMP_PROBLEM_KINDS = ['no take-off', 'crash', 'no code', 'folded take-off'] as const;

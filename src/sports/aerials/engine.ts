@@ -12,7 +12,7 @@ import type { EngineEvent, SportEngine, SportSimulation } from '../engine';
 import { AERIALS_ACTION_BY_ID } from './actions';
 import { analyzeJump, JUMP_PROBLEM_KINDS, NO_LANDING_COST, type JumpAnalysis } from './analysis';
 import type { KickerSize } from './data/site';
-import type { AerialsEnvironment } from './index';
+import { AERIALS, type AerialsEnvironment } from './index';
 import { SKIER_BALANCE, SKIER_LANDMARKS } from './landmarks';
 import { skierPose } from './pose';
 import { AerialsSimulation, type AerialsSnapshot } from './simulation';
@@ -36,7 +36,7 @@ export const AFTER_LAST_EVENT = 6;
 /** s: no jump is simulated beyond this */
 export const MAX_DURATION = 60;
 /** rad (5 deg): the timing window holds the values whose cost is within its square of the best (diving's) */
-export const LANDING_WINDOW_TOLERANCE = (5 * Math.PI) / 180;
+export const LANDING_WINDOW_TOLERANCE = AERIALS.metric.windowTolerance;
 
 const endStepFor = (events: readonly EngineEvent[], until?: number): number =>
   endStepOf(events, AFTER_LAST_EVENT, MAX_DURATION, until);
@@ -130,7 +130,7 @@ export const AERIALS_ENGINE: SportEngine<AerialsEnvironment, AerialsReport> = {
     trajectoryHash: recordingHash(recording),
   }),
   metric: {
-    label: 'landing cost',
+    label: AERIALS.metric.label,
     unit: 'rad²',
     worst: NO_LANDING_COST,
     // the thesis's landing cost, but a crash costs as much as no landing: a hand brushing the snow

@@ -11,6 +11,7 @@ import type { SportDefinition } from '../sport';
 import { AERIALS_ACTIONS, sequenceProblem, type AerialsActionId } from './actions';
 import { KICKER_SIZES, type KickerSize } from './data/site';
 import { SKIER_LANDMARKS } from './landmarks';
+import { FIVE_DEGREES, landingCostText } from '../metricWords';
 
 /** Where a jump happens: the lane of the small or the big kicker. */
 export interface AerialsEnvironment {
@@ -80,6 +81,8 @@ export const AERIALS: SportDefinition<AerialsEnvironment, AerialsActionId> = {
   },
   actions: AERIALS_ACTIONS,
   startActions: ['start-big', 'start-small'],
+  // the lowest start (the single's, the gentlest first jump), arms low
+  startPoint: { x: 0, y: 0.3 },
   sequenceProblem: (ids, environment) => sequenceProblem(ids, environment?.kicker ?? null),
   landmarks: SKIER_LANDMARKS,
   words: {
@@ -88,6 +91,20 @@ export const AERIALS: SportDefinition<AerialsEnvironment, AerialsActionId> = {
     environment: 'kicker',
     impact: 'the landing',
     phases: { 'in-run': 'on the in-run', flight: 'in flight', landed: 'landed' },
+    figures: [
+      { label: 'speed', measure: 'speed', unit: 'km/h' },
+      { label: 'height above the table', measure: 'comHeight', unit: 'm' },
+    ],
+  },
+  metric: {
+    label: 'landing cost',
+    symbol: 'E²',
+    meaning:
+      "E²: the mean of the squared angle between the skier's long axis and the snow's normal from the first " +
+      'touch of the snow to the end of the landing area, in rad² (lower is a cleaner landing); its square ' +
+      'root is the landing error, in ° RMS.',
+    costText: landingCostText,
+    windowTolerance: FIVE_DEGREES,
   },
   cameras: [
     { id: 'side', label: 'Side' },

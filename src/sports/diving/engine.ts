@@ -11,7 +11,7 @@ import type { DivingActionId } from './actionIds';
 import { DIVING_ACTION_BY_ID, paramValue } from './actions';
 import { DIVER } from './diver';
 import { divingPose } from './pose';
-import type { DivingEnvironment } from './index';
+import { DIVING, type DivingEnvironment } from './index';
 import { DIVER_BALANCE, DIVER_LANDMARKS } from './landmarks';
 import { endStepFor, runEvents, simulateDive } from './simulateDive';
 import { DiveSimulation, type DiveEvent, type SimulationSnapshot } from './simulation';
@@ -19,7 +19,7 @@ import { DiveSimulation, type DiveEvent, type SimulationSnapshot } from './simul
 /** rad^2: the cost of a motion that never enters the water (worse than any entry: E <= pi) */
 export const NO_ENTRY_COST = Math.PI * Math.PI;
 /** rad (5 deg): the timing window holds the values whose cost C is within its square of the best */
-export const ENTRY_WINDOW_TOLERANCE = (5 * Math.PI) / 180;
+export const ENTRY_WINDOW_TOLERANCE = DIVING.metric.windowTolerance;
 
 const asDive = (simulation: SportSimulation): DiveSimulation => simulation as unknown as DiveSimulation;
 const asEvents = (events: readonly { t: number; action: string; x: number; y: number }[]) =>
@@ -64,7 +64,7 @@ export const DIVING_ENGINE: SportEngine<DivingEnvironment, MotionReport> = {
   report: (recording, { platform }, wallSeconds, eventsAfterTheEnd) =>
     reportFor(recording, platform, wallSeconds, eventsAfterTheEnd),
   metric: {
-    label: 'entry cost C',
+    label: DIVING.metric.label,
     unit: 'rad²',
     worst: NO_ENTRY_COST,
     cost: (recording, { platform }) => analyzeDive(recording, platform).entryCost ?? NO_ENTRY_COST,

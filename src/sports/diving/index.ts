@@ -12,6 +12,8 @@ import { DIVING_ACTIONS, sequenceProblem } from './actions';
 import type { DivingActionId } from './actionIds';
 import type { PlatformHeight } from './environment';
 import { DIVER_LANDMARKS } from './landmarks';
+import { ENTRY_COST_MEANING, ENTRY_LABELS, costText } from '../../analysis/entryWords';
+import { FIVE_DEGREES } from '../metricWords';
 
 /** A motion document of a dive (what diving's own tools read: authoring, the bench, the gallery). */
 export type DivingMotion = SportMotionDocument<'diving'>;
@@ -68,6 +70,8 @@ export const DIVING: SportDefinition<DivingEnvironment, DivingActionId> = {
   },
   actions: DIVING_ACTIONS,
   startActions: ['stand-forward', 'stand-backward'],
+  // in the middle of the lean, arms down
+  startPoint: { x: 0.5, y: 0 },
   sequenceProblem: (ids) => sequenceProblem(ids),
   landmarks: DIVER_LANDMARKS,
   words: {
@@ -76,6 +80,14 @@ export const DIVING: SportDefinition<DivingEnvironment, DivingActionId> = {
     environment: 'platform',
     impact: 'the entry',
     phases: { platform: 'on the platform', flight: 'in flight', water: 'in the water' },
+    figures: [{ label: 'COM height', measure: 'comHeight', unit: 'm' }],
+  },
+  metric: {
+    label: ENTRY_LABELS.cost,
+    symbol: 'C',
+    meaning: ENTRY_COST_MEANING,
+    costText,
+    windowTolerance: FIVE_DEGREES,
   },
   cameras: [
     { id: 'side', label: 'Side' },

@@ -49,8 +49,9 @@ const BINDINGS = A5.foot.com[0];
  * folded up to 135 deg from it, head below the hips, and back to 75 by the end)
  */
 export const UPRIGHT_LIMIT = 60;
-/** rad^2: the landing cost of a run that does not land (a crash costs as much) */
-export const NO_LANDING_COST = Math.PI * Math.PI;
+import { NO_LANDING_COST } from '../metricWords';
+
+export { NO_LANDING_COST };
 
 export type SpinDirection = 'frontside' | 'backside';
 export type GrabEdge = 'toe' | 'heel';

@@ -13,7 +13,7 @@ import type { EngineEvent, SportEngine, SportReport, SportSimulation } from '../
 import { axisValue } from '../sport';
 import { HALFPIPE_ACTION_BY_ID } from './actions';
 import { analyzeRun, HALFPIPE_PROBLEM_KINDS, NO_LANDING_COST, type HalfpipeAnalysis } from './analysis';
-import type { HalfpipeEnvironment, HalfpipePipe } from './index';
+import { HALFPIPE, type HalfpipeEnvironment, type HalfpipePipe } from './index';
 import { SNOWBOARDER_LANDMARKS } from './landmarks';
 import { pipeFrame } from './pipe';
 import { snowboarderPose } from './pose';
@@ -34,7 +34,7 @@ export const AFTER_LAST_EVENT = 4;
 /** s: no run is simulated beyond this */
 export const MAX_DURATION = 60;
 /** rad (5 deg): the timing window holds the values whose cost is within its square of the best (the other sports') */
-export const LANDING_WINDOW_TOLERANCE = (5 * Math.PI) / 180;
+export const LANDING_WINDOW_TOLERANCE = HALFPIPE.metric.windowTolerance;
 
 const endStepFor = (events: readonly EngineEvent[], until?: number): number =>
   endStepOf(events, AFTER_LAST_EVENT, MAX_DURATION, until);
@@ -112,7 +112,7 @@ export const HALFPIPE_ENGINE: SportEngine<HalfpipeEnvironment, HalfpipeReport> =
     trajectoryHash: recordingHash(recording),
   }),
   metric: {
-    label: 'landing cost',
+    label: HALFPIPE.metric.label,
     unit: 'rad²',
     worst: NO_LANDING_COST,
     cost: (recording, { pipe }) => {

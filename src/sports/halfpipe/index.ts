@@ -10,6 +10,7 @@ import { got, record } from '../../motion/schema';
 import type { SportDefinition } from '../sport';
 import { HALFPIPE_ACTIONS, HALFPIPE_START_ACTIONS, sequenceProblem, type HalfpipeActionId } from './actions';
 import { SNOWBOARDER_LANDMARKS } from './landmarks';
+import { FIVE_DEGREES, landingCostText } from '../metricWords';
 
 /** The two pipes of ./pipe.ts, by name (repeated here so the definition loads no geometry). */
 export const HALFPIPE_PIPES = ['thesis', 'fis22'] as const;
@@ -59,6 +60,8 @@ export const HALFPIPE: SportDefinition<HalfpipeEnvironment, HalfpipeActionId> = 
   },
   actions: HALFPIPE_ACTIONS,
   startActions: [...HALFPIPE_START_ACTIONS],
+  // in the crouch untwisted, balanced over the board's middle
+  startPoint: { x: 0, y: 0.5 },
   sequenceProblem: (ids) => sequenceProblem(ids),
   landmarks: SNOWBOARDER_LANDMARKS,
   words: {
@@ -67,6 +70,19 @@ export const HALFPIPE: SportDefinition<HalfpipeEnvironment, HalfpipeActionId> = 
     environment: 'pipe',
     impact: 'the landing',
     phases: { riding: 'riding the pipe', air: 'in the air', landed: 'landed' },
+    figures: [
+      { label: 'speed', measure: 'speed', unit: 'km/h' },
+      { label: 'height above the lip', measure: 'comHeight', unit: 'm' },
+    ],
+  },
+  metric: {
+    label: 'landing cost',
+    symbol: 'E²',
+    meaning:
+      "E²: from the touchdown over 1 s, the mean of the squared angle between the board's normal and the snow's " +
+      "plus the squared angle between the rider's long axis and the board's normal, in rad² (lower is a cleaner landing).",
+    costText: landingCostText,
+    windowTolerance: FIVE_DEGREES,
   },
   cameras: [
     { id: 'side', label: 'Side' },

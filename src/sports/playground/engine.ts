@@ -14,7 +14,7 @@ import { DIVER } from '../diving/diver';
 import { PLAYGROUND_ACTION_BY_ID, walkCommand } from './actions';
 import { analyzePlayground, type PlaygroundAnalysis } from './analysis';
 import { clipPose } from './clips';
-import type { PlaygroundEnvironment } from './index';
+import { PLAYGROUND, type PlaygroundEnvironment } from './index';
 import { PLAYGROUND_LANDMARKS } from './landmarks';
 import { AFTER_LAST_PRESS, FALL_BRACE, PlaygroundSimulation, type PlaygroundSnapshot } from './simulation';
 
@@ -31,7 +31,7 @@ export const AFTER_LAST_EVENT = AFTER_LAST_PRESS;
 /** s: no motion is simulated beyond this */
 export const MAX_DURATION = 60;
 /** m: the timing window holds the values whose squared end distance is within its square of the best */
-export const END_WINDOW_TOLERANCE = 0.1;
+export const END_WINDOW_TOLERANCE = PLAYGROUND.metric.windowTolerance;
 /** m^2: the cost of a motion with no end to measure (never: every recording has one) */
 const WORST = 1e4;
 
@@ -96,7 +96,7 @@ export const PLAYGROUND_ENGINE: SportEngine<PlaygroundEnvironment, PlaygroundRep
     trajectoryHash: recordingHash(recording),
   }),
   metric: {
-    label: 'end distance from the block, squared',
+    label: PLAYGROUND.metric.label,
     unit: 'm²',
     worst: WORST,
     cost: (recording) => analyze(recording).endFromBlock ** 2,

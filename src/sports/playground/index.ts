@@ -49,6 +49,8 @@ export const PLAYGROUND: SportDefinition<PlaygroundEnvironment, PlaygroundAction
   },
   actions: PLAYGROUND_ACTIONS,
   startActions: PLAYGROUND_START_ACTIONS,
+  // Stand has no x or y
+  startPoint: { x: 0.5, y: 0.5 },
   sequenceProblem: (ids) => sequenceProblem(ids),
   landmarks: PLAYGROUND_LANDMARKS,
   words: {
@@ -60,6 +62,19 @@ export const PLAYGROUND: SportDefinition<PlaygroundEnvironment, PlaygroundAction
       kinematic: 'posed (kinematic)',
       simulated: 'simulated (dynamic); a kinematic action now cuts to its pose',
     },
+    figures: [
+      { label: 'speed', measure: 'speed', unit: 'm/s' },
+      { label: 'COM height', measure: 'comHeight', unit: 'm' },
+    ],
+  },
+  metric: {
+    label: 'end distance from the block, squared',
+    symbol: 'd²',
+    meaning:
+      "d²: the square of the character's root's distance on the ground from the block's centre at the end of the motion, in m² (lower ends nearer the block).",
+    costText: (cost) => `${cost.toFixed(3)} m² (${Math.sqrt(cost).toFixed(2)} m from the block)`,
+    // m: the end's distance within which the timing window holds
+    windowTolerance: 0.1,
   },
   cameras: [
     { id: 'side', label: 'Side' },

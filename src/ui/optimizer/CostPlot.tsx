@@ -7,7 +7,7 @@
  */
 import type { OptimizeResult } from '../../analysis/optimize';
 import { PARAMETER_NAMES, valueText } from './optimizerText';
-import type { MetricWords } from './metricWords';
+import type { MetricWords } from '../../sports/sport';
 
 const W = 360;
 const H = 150;

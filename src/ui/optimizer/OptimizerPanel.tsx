@@ -9,11 +9,11 @@
 import { useEffect, useRef, useState } from 'react';
 import type { Parameter } from '../../analysis/optimize';
 import type { OptimizeProgress, PoolResult } from '../../analysis/optimizePool';
-import { actionOf, type SportId } from '../../sports';
+import { actionOf, sportOf, type SportId } from '../../sports';
+import type { MetricWords } from '../../sports/sport';
 import type { MotionEventData } from '../../worker/protocol';
 import { sameEvents } from '../../state/timelineEdits';
 import { useOffline, useRefiner, useSession } from '../driverContext';
-import { METRIC_WORDS, type MetricWords } from './metricWords';
 import { CostPlot } from './CostPlot';
 import {
   DEFAULT_SAMPLES,
@@ -51,7 +51,7 @@ export function OptimizerPanel() {
   const refiner = useRefiner();
   // the optimizer runs the sport's metric in the session's setting
   const setting = useSession((s) => s.setting);
-  const metric = METRIC_WORDS[setting.sport];
+  const metric = sportOf(setting.sport).metric;
   const { events, selected, resimulating } = useOffline((s) => ({
     events: s.history.present,
     selected: s.selected,
