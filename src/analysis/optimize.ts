@@ -15,15 +15,10 @@ import { STEP } from '../sim/world';
 import { STATE_STRIDE } from '../sim/recording';
 import { MAX_MOTION_SECONDS } from '../motion/document';
 import { stepOf } from '../sports/runEvents';
-import { NO_ENTRY_COST, ENTRY_WINDOW_TOLERANCE } from '../sports/diving/engine';
 import type { SportSetting } from '../sports';
 import type { EngineEvent, SportEngine, SportSimulation } from '../sports/engine';
 import { engineOf } from '../sports/engines';
 
-/** rad^2: diving's cost of a motion that never enters the water (worse than any entry: E <= pi) */
-export { NO_ENTRY_COST };
-/** rad (5 deg): diving's timing window holds the values whose cost C is within its square of the best */
-export const WINDOW_TOLERANCE = ENTRY_WINDOW_TOLERANCE;
 const GOLDEN = (Math.sqrt(5) - 1) / 2;
 
 export type Parameter = 't' | 'x' | 'y';
@@ -54,7 +49,7 @@ export interface OptimizeResult {
   before: Sample;
   after: Sample;
   samples: Sample[];
-  /** values whose cost is within WINDOW_TOLERANCE^2 of the best, contiguous around it, ends interpolated */
+  /** values whose cost is within the metric's windowTolerance^2 of the best, contiguous around it, ends interpolated */
   window: { from: number; to: number };
   /** simulations run */
   evaluations: number;
@@ -217,7 +212,7 @@ export function gridValues(lo: number, hi: number, n: number, parameter: Paramet
 
 /**
  * The timing window: the range of values around the best whose cost stays within the limit (the
- * best cost + WINDOW_TOLERANCE^2), its ends where the cost crosses the limit between the last
+ * best cost + tolerance^2, the sport metric's windowTolerance), its ends where the cost crosses the limit between the last
  * sample inside and the first outside (or the sampled range's end). The crossing is interpolated
  * on sqrt(C), the angle through the water: near its minimum C grows as the square of the offset,
  * so its square root is nearly linear in the value where C itself is not. bestValue, the refined
@@ -227,12 +222,13 @@ export function gridValues(lo: number, hi: number, n: number, parameter: Paramet
 export function timingWindow(
   samples: readonly Sample[],
   best: number,
+  tolerance: number,
   bestValue?: number,
 ): { from: number; to: number } {
   const points = [...samples, ...(bestValue === undefined ? [] : [{ value: bestValue, cost: best }])].sort(
     (a, b) => a.value - b.value,
   );
-  const limit = best + WINDOW_TOLERANCE * WINDOW_TOLERANCE;
+  const limit = best + tolerance * tolerance;
   let i = points.findIndex((s) => s.cost === Math.min(...points.map((q) => q.cost)));
   if (points[i].cost > limit) return { from: points[i].value, to: points[i].value };
   let j = i;
@@ -397,7 +393,7 @@ export function optimizationResult(
     before,
     after: best,
     samples,
-    window: timingWindow(samples, best.cost, best.value),
+    window: timingWindow(samples, best.cost, engineOf(plan.setting.sport).metric.windowTolerance, best.value),
     evaluations,
     events: eventsWithValue(plan.events, plan.index, plan.parameter, best.value),
   };

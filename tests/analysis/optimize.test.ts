@@ -6,11 +6,16 @@ import {
   bestSample,
   bracket,
   goldenSection,
+  optimizationResult,
   optimizeEvent,
+  planOptimization,
   timingWindow,
-  WINDOW_TOLERANCE,
 } from '../../src/analysis/optimize';
+import { settingOf } from '../../src/sports';
 import { simulateMotion } from '../../src/analysis/motionRun';
+
+/** rad: 5 deg, the thesis's tolerance (diving's, aerials' and the half-pipe's windows) */
+const WINDOW_TOLERANCE = (5 * Math.PI) / 180;
 
 describe('the optimizer', () => {
   it("samples an event's time only where the timeline can put it: a step clear of its neighbours", () => {
@@ -56,7 +61,7 @@ describe('the optimizer', () => {
       value,
       cost: [9, tol * 2, tol / 2, 0, tol, 9, 0.5 * tol][value],
     }));
-    const w = timingWindow(samples, 0);
+    const w = timingWindow(samples, 0, WINDOW_TOLERANCE);
     // sqrt(C) from sqrt(tol/2) at 2 to sqrt(2 tol) at 1 crosses sqrt(tol) at 2 - (1 - 1/sqrt2)/(sqrt2 - 1/sqrt2)
     expect(w.from).toBeCloseTo(2 - (1 - Math.SQRT1_2) / (Math.SQRT2 - Math.SQRT1_2), 12);
     // the sample at 4 is on the limit: the window ends there; the one at 6 is not contiguous
@@ -66,12 +71,23 @@ describe('the optimizer', () => {
   it('a window only one sample wide (from === to before) is a real interval between the samples', () => {
     // C = (v - 1)^2 / 100 sampled every 1: only v = 1 is within (5 deg)^2 = 0.0076 rad^2 of the best
     const samples = [0, 1, 2].map((value) => ({ value, cost: (value - 1) ** 2 / 100 }));
-    const w = timingWindow(samples, 0);
+    const w = timingWindow(samples, 0, WINDOW_TOLERANCE);
     expect(w.to).toBeGreaterThan(w.from);
     // sqrt(C) = |v - 1| / 10 is linear: the crossings of sqrt(limit) are exact
     const half = 10 * WINDOW_TOLERANCE;
     expect(w.from).toBeCloseTo(1 - half, 12);
     expect(w.to).toBeCloseTo(1 + half, 12);
+  });
+
+  it("a result's window is its sport's: the playground's tolerance is 0.1 m, not diving's 5 deg", () => {
+    const doc = parseMotionJson(readFileSync('public/motions/playground/walk-fall-block.json', 'utf8'));
+    const plan = planOptimization(settingOf(doc), doc.events, 1, 't');
+    // d² grows as (v - 1)² / 100: only the tolerance decides where the window ends
+    const samples = [0, 1, 2].map((value) => ({ value, cost: (value - 1) ** 2 / 100 }));
+    const best = samples[1];
+    const w = optimizationResult(plan, best, samples, best, 3).window;
+    expect(w.from).toBeCloseTo(1 - 10 * 0.1, 12);
+    expect(w.to).toBeCloseTo(1 + 10 * 0.1, 12);
   });
 
   it('the refined best between the samples is inside the window even if no sample is', () => {
@@ -80,18 +96,18 @@ describe('the optimizer', () => {
       { value: 0.8, cost: 4 * tol },
       { value: 0.9, cost: 4 * tol },
     ];
-    const w = timingWindow(samples, 0, 0.85);
+    const w = timingWindow(samples, 0, WINDOW_TOLERANCE, 0.85);
     // sqrt(C) from 0 at 0.85 to 2 sqrt(tol) at 0.8 and 0.9: the limit halfway
     expect(w.from).toBeCloseTo(0.825, 12);
     expect(w.to).toBeCloseTo(0.875, 12);
     // without the best's value: only the cheapest sample, which is itself outside the limit
-    expect(timingWindow(samples, 0)).toEqual({ from: 0.8, to: 0.8 });
+    expect(timingWindow(samples, 0, WINDOW_TOLERANCE)).toEqual({ from: 0.8, to: 0.8 });
   });
 
   it('a window reaching the sampled range ends at its last sample', () => {
     const samples = [0, 1, 2].map((value) => ({ value, cost: value === 2 ? 1 : 0 }));
-    expect(timingWindow(samples, 0)).toMatchObject({ from: 0 });
-    expect(timingWindow(samples, 0).to).toBeGreaterThan(1);
+    expect(timingWindow(samples, 0, WINDOW_TOLERANCE)).toMatchObject({ from: 0 });
+    expect(timingWindow(samples, 0, WINDOW_TOLERANCE).to).toBeGreaterThan(1);
   });
 
   it('brings a dive whose extension came 0.15 s late back within 10 degrees of vertical', () => {
