@@ -5,16 +5,20 @@
  */
 import { describe, expect, it } from 'vitest';
 import { PerspectiveCamera, Vector3 } from 'three';
+import { CAMERA_FOV, type Framing } from '../../src/view/cameraFraming';
 import {
-  CAMERA_FOV,
   DIVE_BOX,
   frontFraming,
   followFraming,
   orbitStart,
   sideFraming,
-  type Framing,
-} from '../../src/view/cameraFraming';
-import { POOL_BACK, POOL_FRONT, POOL_RIGHT_END, WELL_HALF_WIDTH } from '../../src/view/venue';
+} from '../../src/view/venues/diving/framing';
+import {
+  POOL_BACK,
+  POOL_FRONT,
+  POOL_RIGHT_END,
+  WELL_HALF_WIDTH,
+} from '../../src/view/venues/diving/dimensions';
 
 function cameraAt(f: Framing, aspect: number): PerspectiveCamera {
   const camera = new PerspectiveCamera(CAMERA_FOV, aspect, 0.1, 1000);

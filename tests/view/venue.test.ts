@@ -6,9 +6,9 @@
 import { describe, expect, it } from 'vitest';
 import { Box3, Mesh, Vector3 } from 'three';
 import * as physics from '../../src/sports/diving/environment';
-import * as venue from '../../src/view/venue';
-import { createTower } from '../../src/view/tower';
-import { createPool } from '../../src/view/pool';
+import * as venue from '../../src/view/venues/diving/dimensions';
+import { createTower } from '../../src/view/venues/diving/tower';
+import { createPool } from '../../src/view/venues/diving/pool';
 
 describe('the venue', () => {
   it("repeats the physics' platform sizes and heights", () => {

@@ -17,7 +17,7 @@ import {
 import { buildCharacter } from '../../src/sim/character/build';
 import { characterGeometry } from '../../src/sim/character/geometry';
 import { DIVER } from '../../src/sports/diving/diver';
-import { createPool } from '../../src/view/pool';
+import { createPool } from '../../src/view/venues/diving/pool';
 import { createSky } from '../../src/view/sky';
 import { createLights } from '../../src/view/lights';
 import { AthleteModel, OUTLINE_WIDTH } from '../../src/view/athleteModel';

@@ -21,9 +21,9 @@ import {
   RingGeometry,
   type Material,
 } from 'three';
-import type { Palette } from './colors';
-import { seededRandom } from '../sim/seededRandom';
-import { BallisticGrains } from './grains';
+import type { Palette } from '../../colors';
+import { seededRandom } from '../../../sim/seededRandom';
+import { BallisticGrains } from '../../grains';
 
 /** m/s^2, only for the droplets' arcs */
 const DROPLET_GRAVITY = 9.81;

@@ -1,18 +1,18 @@
 /**
  * The diving venue on the view's seam (./venue.ts): the tower with the active platform where the
  * physics has it, the pool, the splash at the water entry, and the fixed cameras framed on the
- * dive (src/view/cameraFraming.ts).
+ * dive (./framing.ts).
  */
-import type { DivingEnvironment } from '../../sports/diving';
-import { followFraming, frontFraming, orbitStart, sideFraming, standingCentre } from '../cameraFraming';
-import type { Palette } from '../colors';
-import { createPool } from '../pool';
-import { Splash } from '../splash';
-import { createTower } from '../tower';
-import { GHOST_LOOK, GHOST_OFFSET_X } from '../ghost';
-import type { SportVenue } from './venue';
+import type { DivingEnvironment } from '../../../sports/diving';
+import { followFraming, frontFraming, orbitStart, sideFraming, standingCentre } from './framing';
+import type { Palette } from '../../colors';
+import { createPool } from './pool';
+import { Splash } from './splash';
+import { createTower } from './tower';
+import { GHOST_LOOK, GHOST_OFFSET_X } from '../../ghost';
+import type { SportVenue } from '../venue';
 import type { Object3D } from 'three';
-import { reflectedInWater } from '../waterReflection';
+import { reflectedInWater } from '../../waterReflection';
 
 /** the tower is seen in the water */
 const reflected = <T extends { object: Object3D }>(tower: T): T => {

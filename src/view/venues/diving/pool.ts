@@ -19,8 +19,8 @@ import {
   type Material,
   type Object3D,
 } from 'three';
-import { createWaterReflection } from './waterReflection';
-import type { Palette } from './colors';
+import { createWaterReflection } from '../../waterReflection';
+import type { Palette } from '../../colors';
 import {
   DECK_BACK,
   DECK_MARGIN,
@@ -32,7 +32,7 @@ import {
   SHALLOW_DEPTH,
   WELL_DEPTH,
   WELL_HALF_WIDTH,
-} from './venue';
+} from './dimensions';
 
 /** texels of the ripple normal map, and metres of water one copy of it covers */
 const RIPPLE_SIZE = 128;

@@ -6,8 +6,8 @@
  * under it and railings along its back half. Metres.
  */
 import { BoxGeometry, Group, Mesh, MeshStandardMaterial, type Material } from 'three';
-import type { PlatformHeight } from '../sports/diving/environment';
-import type { Palette } from './colors';
+import type { PlatformHeight } from '../../../sports/diving/environment';
+import type { Palette } from '../../colors';
 import {
   CORE_BACK,
   CORE_FRONT,
@@ -17,7 +17,7 @@ import {
   PLATFORM_THICKNESS,
   PLATFORM_WIDTH,
   otherPlatform,
-} from './venue';
+} from './dimensions';
 
 /** m */
 const COLUMN_SIZE = 0.6;

@@ -5,7 +5,7 @@
  * checks they agree), so the view does not load the simulation code; the rest are the drawing's
  * own choices around it.
  */
-import type { PlatformHeight } from '../sports/diving/environment';
+import type { PlatformHeight } from '../../../sports/diving/environment';
 
 export const PLATFORM_HEIGHTS: readonly PlatformHeight[] = [5, 10];
 /** the platform's top is at its height, its front edge at z = 0, it reaches back towards -z */
