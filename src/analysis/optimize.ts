@@ -15,7 +15,7 @@ import { STEP } from '../sim/world';
 import { STATE_STRIDE } from '../sim/recording';
 import { MAX_MOTION_SECONDS } from '../motion/document';
 import { stepOf } from '../sports/runEvents';
-import type { SportSetting } from '../sports';
+import { sportOf, type SportSetting } from '../sports';
 import type { EngineEvent, SportEngine, SportSimulation } from '../sports/engine';
 import { engineOf } from '../sports/engines';
 
@@ -393,7 +393,7 @@ export function optimizationResult(
     before,
     after: best,
     samples,
-    window: timingWindow(samples, best.cost, engineOf(plan.setting.sport).metric.windowTolerance, best.value),
+    window: timingWindow(samples, best.cost, sportOf(plan.setting.sport).metric.windowTolerance, best.value),
     evaluations,
     events: eventsWithValue(plan.events, plan.index, plan.parameter, best.value),
   };
