@@ -59,7 +59,8 @@ export interface HalfpipeCommand {
   readonly pose: SnowboarderPose;
   /** s to reach the pose (the targets ease in and out, src/sim/control/pose.ts) */
   readonly duration: number;
-  readonly balance: BoardBalanceSettings;
+  /** the balance's targets; a noseTail left out keeps the one held before (the takeoff keeps the crouch's) */
+  readonly balance: Omit<BoardBalanceSettings, 'noseTail'> & { noseTail?: number | null };
 }
 
 export interface HalfpipeAction extends SportAction<HalfpipeActionId> {
@@ -98,6 +99,16 @@ const LATERAL_BALANCE: ActionAxis = {
 
 const DEG = Math.PI / 180;
 const none: BoardBalanceSettings = { lean: null, noseTail: null };
+/**
+ * The takeoff's balance: no toe-heel lean, and the crouch's nose-tail offset kept. Leaning for the
+ * wall's load up to the lip (the lean's target grows towards 90 deg at the vertical, where the
+ * snow's normal load vanishes and the pipe's fall line lies across the board) turned the rider
+ * towards its toes: it left with 6 N m s about the board's long axis (vertical at the lip) and came
+ * down 40-55 deg over its toe edge; with no lean, within 10 deg of square. Re-centring the COM at
+ * the takeoff (noseTail 0) gave back the transition's turning the crouch's tail offset had taken
+ * out (issue 11 (b), lipRotation.test.ts).
+ */
+const TAKEOFF_BALANCE = { lean: null } as const;
 
 /** The crouch the rider rides in: the riding stance lower, the chest turned by x towards `side`. */
 function crouch(id: HalfpipeActionId, label: string, note: string, side: 1 | -1): HalfpipeAction {
@@ -178,7 +189,7 @@ export const HALFPIPE_ACTIONS: readonly HalfpipeAction[] = [
     command: (bend, time) => ({
       pose: { hip: Math.max(10, bend), knee: 15, waist: bend, neck: 0, arms: ARMS_RISING },
       duration: time,
-      balance: { lean: 0, noseTail: 0 },
+      balance: TAKEOFF_BALANCE,
     }),
   },
   {
@@ -192,7 +203,9 @@ export const HALFPIPE_ACTIONS: readonly HalfpipeAction[] = [
     command: (bend, lean) => ({
       pose: { hip: Math.max(30, bend), knee: 70, waist: bend, neck: -10, arms: ARMS_OUT },
       duration: 0.2,
-      balance: { lean: lean * DEG, noseTail: 0 },
+      // the nose-tail offset held as it was (the crouch's, through the takeoff): re-centred to 0 at
+      // the landing, the rider's trunk fell 80-95 deg towards the tail within 0.3 s of landing fakie
+      balance: { lean: lean * DEG, air: true },
     }),
   },
 ];

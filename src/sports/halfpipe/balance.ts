@@ -140,12 +140,33 @@ export const NOSE_TAIL_DAMPING = 0.6;
  */
 export const ANTICIPATION = 0.2;
 export const NOSE_TAIL_TIME = 0.5;
+/** rad of the ankles' push per rad of the board's tilt across the snow, in the air */
+export const AIR_FLATTEN_GAIN = 1;
+/** rad of knee flexion either way per rad of the board's pitch from the snow, in the air, and the most (rad) */
+export const AIR_PITCH_GAIN = 2;
+export const KNEE_REACH = 0.6;
+/**
+ * rad of the feet's turn (ankle y, its 20 deg range) and of the waist's twist per rad of the board's
+ * heading from the centre of mass's motion, in the air, and the most of each (rad): the twist turns
+ * the chest against the heading error, which turns the legs and the board the other way.
+ */
+export const AIR_YAW_GAIN = 1;
+export const YAW_REACH = 0.35;
+export const AIR_TWIST_GAIN = -2;
+export const TWIST_REACH = 1.0;
+/** s: the attitude's offsets are let go over this from the touchdown */
+export const AIR_RELEASE = 0.3;
 export const NOSE_TAIL_REACH = 0.15;
 
-/** What the balance holds: the toe-heel lean (rad, + towards the toes) and the nose-tail offset (m, + towards the nose). */
+/**
+ * What the balance holds: the toe-heel lean (rad, + towards the toes) and the nose-tail offset (m,
+ * + towards the nose); `air`: in the air too, setting the board for the snow it comes down on
+ * (attitude below).
+ */
 export interface BoardBalanceSettings {
   lean: number | null;
   noseTail: number | null;
+  air?: boolean;
 }
 
 /** The balance's reading of the rider: lean (rad) and its rate (rad/s), the nose-tail offset (m) and its speed (m/s). */
@@ -179,6 +200,16 @@ export class BoardBalance implements StepHook {
   private readonly hips: Dof[];
   /** the hips' flexion: their offsets are the toe-heel integral's state (kept in the pose's snapshot) */
   private readonly hipsFlexion: Dof[];
+  /** the knees' flexion, the nose's leg first: they pitch the board in the air (attitude) */
+  private readonly knees: Dof[];
+  /** the ankles' turn of the foot about the leg: they turn the board about its normal in the air (attitude) */
+  private readonly feet: Dof[];
+  /** the waist's twist: the chest turned one way turns the legs and the board the other (attitude) */
+  private readonly twist: Dof;
+  /** the knees, feet and twist: the air's offsets, let go after the touchdown (releaseAttitude) */
+  private readonly attitudeDofs: Dof[];
+  /** the attitude's last offsets (rad, attitudeDofs' order) and the touchdown they are let go from (s; null: in the air) */
+  airHold: { values: number[]; since: number | null } = { values: [0, 0, 0, 0, 0], since: null };
   private readonly dofIndex: ReadonlyMap<Dof, number>;
   private readonly body: Body;
   private readonly com = new Vec3();
@@ -216,6 +247,9 @@ export class BoardBalance implements StepHook {
       ankles: readonly [string, string];
       hips: readonly [string, string];
       hipsFlexion: readonly [string, string];
+      knees: readonly [string, string];
+      feet: readonly [string, string];
+      twist: string;
     },
   ) {
     const dof = (n: string) => {
@@ -226,6 +260,10 @@ export class BoardBalance implements StepHook {
     this.ankles = names.ankles.map(dof);
     this.hips = names.hips.map(dof);
     this.hipsFlexion = names.hipsFlexion.map(dof);
+    this.knees = names.knees.map(dof);
+    this.feet = names.feet.map(dof);
+    this.twist = dof(names.twist);
+    this.attitudeDofs = [...this.knees, ...this.feet, this.twist];
     this.dofIndex = new Map(character.dofs.map((d, i) => [d, i]));
     this.body = board.body;
   }
@@ -319,15 +357,91 @@ export class BoardBalance implements StepHook {
     return (mid.dot(this.across) * fn - mid.dot(this.normal) * fa) / f;
   }
 
+  /**
+   * In the air, for the landing (settings.air): the board is set for the snow it will come down on,
+   * read where it will be ANTICIPATION s from now (measure's aheadNormal), and along the rider's
+   * motion, by the joints that turn the light board under the body (the body's own attitude is its
+   * angular momentum's, which the legs cannot change):
+   * - flat across its width (its toe axis in the snow's plane): the ankles' x;
+   * - flat along its length (its nose in the snow's plane): the knees, the nose's leg lengthened and
+   *   the tail's shortened, or the other way;
+   * - its heading along the centre of mass's velocity (nose or tail first): the feet's turn (ankle
+   *   y) and the waist's twist against it. In the air the pipe's fall line, along the pipe, gives
+   *   the rider 2.5 m/s^2 across a board pointed at the wall (2.9 m/s by the touchdown of a 0.9 s
+   *   air), and the rider's slow turn about its long axis (about 2 N m s) turned the board 45 deg
+   *   in the wall's plane by the touchdown; landing with that motion across the board, its edge
+   *   stopped the board and tripped the rider over it within 0.1 s.
+   * Measured on the straight air (crouch left y 0, takeoff at 0.78 s x 0.5 y 0.2, landing at 1.4 s):
+   * touchdown 2.9 m up the right wall with the board 12 deg from the snow (30 without), its
+   * heading 7 deg from the motion (20-25), and the rider leaning where it balances (-14 deg for
+   * -11). Not adopted: the hips' flexion setting the lean in the air (its integral carried a 0.9
+   * rad fold onto the snow, and the lean moved 5 deg for it).
+   */
+  private attitude(time: number): void {
+    const offsets = this.pose.offsets;
+    // the toe axis's tilt out of the snow's plane (+ toe edge away from the snow), ahead
+    const toe = this.body.quaternion.vmult(Z, this.tmp);
+    const sine = Math.max(-1, Math.min(1, toe.dot(this.aheadNormal)));
+    const tilt = atan2(sine, Math.sqrt(1 - sine * sine));
+    for (const ankle of this.ankles) {
+      const i = this.dofIndex.get(ankle)!;
+      ankle.joint.measure();
+      const current = ankle.sign * ankle.joint.angles[ankle.index];
+      const push = Math.min(QUARTER, Math.max(-QUARTER, AIR_FLATTEN_GAIN * tilt));
+      offsets[i] = current + push - this.pose.target(i, time);
+    }
+    // the nose's tilt out of the snow's plane (+ nose away from the snow): the legs lengthen on the
+    // side that is off the snow and shorten on the other, the board turning about its toe axis
+    const along = this.body.quaternion.vmult(X, this.tmp);
+    const nose = Math.max(-1, Math.min(1, along.dot(this.aheadNormal)));
+    const pitch = atan2(nose, Math.sqrt(1 - nose * nose));
+    const [front, rear] = this.knees;
+    const bend = Math.min(KNEE_REACH, Math.max(-KNEE_REACH, AIR_PITCH_GAIN * pitch));
+    offsets[this.dofIndex.get(front)!] = -bend;
+    offsets[this.dofIndex.get(rear)!] = bend;
+    // the board's heading on the snow along the centre of mass's motion (nose or tail first)
+    const across = this.body.quaternion.vmult(Z, this.tmp).dot(this.comVel);
+    const length = this.body.quaternion.vmult(X, this.tmp).dot(this.comVel);
+    const yaw = atan2(across, Math.abs(length)) * (length < 0 ? -1 : 1);
+    const turn = Math.min(YAW_REACH, Math.max(-YAW_REACH, AIR_YAW_GAIN * yaw));
+    for (const foot of this.feet) offsets[this.dofIndex.get(foot)!] = turn * foot.sign;
+    const wind = Math.min(TWIST_REACH, Math.max(-TWIST_REACH, AIR_TWIST_GAIN * yaw));
+    offsets[this.dofIndex.get(this.twist)!] = wind;
+    const hold = this.airHold;
+    this.attitudeDofs.forEach((d, k) => (hold.values[k] = offsets[this.dofIndex.get(d)!]));
+    hold.since = null;
+  }
+
+  /**
+   * The air's pitch, heading and twist offsets (attitude) are let go over AIR_RELEASE s from the
+   * touchdown, not at once: dropped in one step, a 26 deg knee difference and a 1 rad twist at
+   * 2500 N m/rad jolted the rider off the board as it landed.
+   */
+  private releaseAttitude(time: number): void {
+    const offsets = this.pose.offsets;
+    const dofs = this.attitudeDofs;
+    const hold = this.airHold;
+    if (!this.settings.air) {
+      hold.values.fill(0);
+      hold.since = null;
+    } else if (this.friction.normalForce > 0 && hold.since === null) hold.since = time;
+    const left = hold.since === null ? 1 : Math.max(0, 1 - (time - hold.since) / AIR_RELEASE);
+    for (let k = 0; k < dofs.length; k++) offsets[this.dofIndex.get(dofs[k])!] = hold.values[k] * left;
+  }
+
   beforeStep(time: number): void {
     const offsets = this.pose.offsets;
     for (const d of [...this.ankles, ...this.hips]) offsets[this.dofIndex.get(d)!] = 0;
+    this.releaseAttitude(time);
     const { lean: target, noseTail } = this.settings;
     if (target === null) for (const d of this.hipsFlexion) offsets[this.dofIndex.get(d)!] = 0;
     if (noseTail === null) this.noseTailIntegral = 0;
     if (target === null && noseTail === null) return;
     const state = this.measure();
-    if (!state.loaded) return;
+    if (!state.loaded) {
+      if (this.settings.air && target !== null) this.attitude(time);
+      return;
+    }
     if (target !== null) {
       const kp = this.ankles.reduce((sum, a) => sum + a.gains[this.pose.phase].kp, 0);
       // the load's torque about the ankles' axis (5 cm behind the board's centre line), over the
@@ -366,4 +480,5 @@ export class BoardBalance implements StepHook {
 }
 
 const X = new Vec3(1, 0, 0);
+const Z = new Vec3(0, 0, 1);
 const QUARTER = Math.PI / 2;

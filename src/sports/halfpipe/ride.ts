@@ -72,6 +72,10 @@ export const SNOWBOARDER_BALANCE = {
   ankles: ['ankleL.x', 'ankleR.x'],
   hips: ['hipL.z', 'hipR.z'],
   hipsFlexion: ['hipL.x', 'hipR.x'],
+  // the left foot is the nose's (regular stance)
+  knees: ['kneeL.x', 'kneeR.x'],
+  feet: ['ankleL.y', 'ankleR.y'],
+  twist: 'waist.y',
 } as const;
 
 /**
@@ -310,7 +314,8 @@ export class Ride {
     const t = this.physics.time;
     this.pose.setPhase(action.phase, null, t);
     this.pose.moveTo(snowboarderPose(command.pose), t, command.duration);
-    this.balance.settings = { ...command.balance };
+    const { noseTail } = this.balance.settings;
+    this.balance.settings = { noseTail, ...command.balance };
     this.current = action;
   }
 

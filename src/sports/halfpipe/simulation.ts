@@ -130,6 +130,7 @@ export interface HalfpipeSnapshot {
   readonly pose: PoseControllerState;
   readonly balance: BoardBalanceSettings;
   readonly noseTailIntegral: number;
+  readonly airHold: { readonly values: readonly number[]; readonly since: number | null };
   readonly action: HalfpipeActionId | null;
   readonly friction: readonly { normalForce: number; touching: boolean }[];
   readonly firstTouch: Record<RiderPart, number | null>;
@@ -254,6 +255,7 @@ export class HalfpipeSimulation implements SportSimulation<HalfpipeSnapshot> {
       pose: r.pose.snapshot(),
       balance: { ...r.balance.settings },
       noseTailIntegral: r.balance.noseTailIntegral,
+      airHold: { values: [...r.balance.airHold.values], since: r.balance.airHold.since },
       action: r.current?.id ?? null,
       friction: r.friction.map((f) => ({ normalForce: f.normalForce, touching: f.touching })),
       firstTouch: { ...r.firstTouch },
@@ -280,6 +282,7 @@ export class HalfpipeSimulation implements SportSimulation<HalfpipeSnapshot> {
     r.pose.restore(s.pose);
     r.balance.settings = { ...s.balance };
     r.balance.noseTailIntegral = s.noseTailIntegral;
+    r.balance.airHold = { values: [...s.airHold.values], since: s.airHold.since };
     r.current = s.action === null ? null : HALFPIPE_ACTION_BY_ID.get(s.action)!;
     s.friction.forEach((f, i) => Object.assign(r.friction[i], f));
     Object.assign(r.firstTouch, s.firstTouch);

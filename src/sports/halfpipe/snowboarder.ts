@@ -42,17 +42,32 @@ const same = (g: GainPair): Readonly<Record<Phase, GainPair>> => ({
 });
 
 /**
+ * N m/rad and N m s/rad: the legs' flexion (hips and knees) in the landing phase, not A.6's 400/60.
+ * Landing on the pipe's wall the snow's load is 1.5-3 g for the first 0.3 s with spikes of 6-8 g
+ * (the transition's v^2/R at 8-10 m/s on its 4.3 m radius, measured on the straight air); at 3 g a
+ * rider on knees bent 70 deg carries about 280 N m on each knee (1,400 N per leg about 0.2 m
+ * behind it), which at 400 N m/rad is 0.7 rad (40 deg) of give, and the rider folded over the board
+ * or sat down within 0.4 s. At 2500 N m/rad each knee and hip gives about 7 deg before the
+ * strength cap (min(kp, 300 N m)) holds it: measured on the straight air, only the board touched
+ * the snow for the second after the touchdown (a leg touched 0.37 s after it at 400, the seat
+ * 0.13 s after it at 1275). The damping (100, 60 in A.6) keeps the give from ringing against the
+ * load's spikes. Stiffer than a person's knee in a drop landing, which gives 40-70 deg over
+ * 0.1-0.3 s; this rider's ankles and balance cannot yet use that give.
+ */
+const LANDING_LEGS: GainPair = [2500, 100];
+
+/**
  * Table A.6 as data: per dof ("joint.axis") and phase, kp and kd. The legs' flexion is soft in
  * takeoff (200: the thesis's takeoff is the waist's bend, the legs let the wall throw the rider)
- * and landing (400, to absorb it); the hips' abduction is stiff in stance (4000: it holds the
+ * and landing (A.6: 400, to absorb it; here LANDING_LEGS); the hips' abduction is stiff in stance (4000: it holds the
  * stance's width on the board); the waist twist is stronger in takeoff.
  */
 export const SNOWBOARDER_GAINS: Readonly<Record<string, Readonly<Record<Phase, GainPair>>>> = {
-  'hip.x': { stance: [1275, 60], takeoff: [200, 60], flight: [1275, 60], landing: [400, 60] },
+  'hip.x': { stance: [1275, 60], takeoff: [200, 60], flight: [1275, 60], landing: LANDING_LEGS },
   'hip.z': { stance: [4000, 60], takeoff: [900, 30], flight: [900, 30], landing: [900, 30] },
   // not printed: the diver's (A.2), tables.md's reading
   'hip.y': same([200, 10]),
-  'knee.x': { stance: [1275, 60], takeoff: [200, 60], flight: [1275, 60], landing: [400, 60] },
+  'knee.x': { stance: [1275, 60], takeoff: [200, 60], flight: [1275, 60], landing: LANDING_LEGS },
   'ankle.x': same([170, 17]),
   'ankle.y': same([50, 5]),
   'ankle.z': same([80, 8]),

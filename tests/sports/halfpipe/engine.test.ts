@@ -1,6 +1,6 @@
 /**
  * The half-pipe on the seam: the gallery's back grab is recognized as a back grab (the left hand on
- * the heel edge, held), above the lip, and as a crash on the head (thesis figure 5.19); a run
+ * the heel edge, held), above the lip, and as a crash, upside down on its hands (thesis figure 5.19); a run
  * resimulated from its take-off's snapshot gives the same trajectory, bit for bit; the trick's
  * names from spin, direction and grab; a run that never leaves the snow is no trick.
  */
@@ -14,18 +14,20 @@ import { simulatedFile } from '../../support/simulated';
 const GALLERY = 'public/motions/halfpipe';
 
 describe('the half-pipe engine', () => {
-  it('recognizes the gallery back grab: left hand on the heel edge, above the lip, crashed on the head', () => {
+  it('recognizes the gallery back grab: left hand on the heel edge, above the lip, crashed upside down', () => {
     const { run, report } = simulatedFile(`${GALLERY}/back-grab-crash.json`);
     const r = report as HalfpipeReport;
-    // measured: 1.21 s in the air from 1.119 s, 0.94 m above the lip, 77 deg about the vertical
-    // (named none), the grab held 0.50 s; over 90 deg from upright, on its head at the touchdown
+    // measured: 1.10 s in the air from 1.206 s, 0.91 m above the lip, -40 deg about the vertical
+    // (named none), the grab held 0.50 s; 171 deg from upright, on its hands at the touchdown (on
+    // its head before the takeoff held no lean and the landing set the board in the air)
     expect(r.code).toBe('back-grab');
     expect(r.grab).toMatchObject({ hand: 'left', edge: 'heel' });
     expect(r.grab!.held).toBeGreaterThan(0.3);
     expect(r.amplitude!).toBeGreaterThan(0.5);
     expect(r.spinNamed).toBe(0);
     expect(r.landed).toBe(false);
-    expect(r.crashPart).toBe('head');
+    expect(r.inverted).toBe(true);
+    expect(r.crashPart).toBe('hands');
     expect(r.problemKind).toBe('crash');
     const verdict = HALFPIPE_ENGINE.verdict(run.simulation.recording, { pipe: 'thesis' });
     expect(verdict).toMatchObject({ code: 'back-grab', valid: false, problem: { kind: 'crash' } });
