@@ -92,6 +92,12 @@
  *   deg from its normal within 0.5 s) or a hand or the seat touches 0.2-0.9 s after the touchdown,
  *   in every landing time, bend, lean and crouch after it tried; the centred crouch (y 0.5) leaves
  *   turning and lands on its head or hands at once, the nose-held one (y 1) with 31.4 N m s.
+ * - Since then (attitude below, actions.ts TAKEOFF_BALANCE, snowboarder.ts LANDING_LEGS): the
+ *   takeoff holds no lean, the landing sets the board for the snow in the air and its legs hold,
+ *   and the straight air comes down with only the board on the snow for a second; the rider's trunk
+ *   then falls 70-95 deg towards the tail (the leading end, riding fakie) under the 2-8 g of the
+ *   wall's curve: the hips' abduction (A.6's 900 in landing) against the load's lever is the next
+ *   thing to measure (tried: 2000 and 4000 with the same events, one better, one worse).
  */
 import { Vec3, type Body } from 'cannon-es';
 import type { Character, Dof, Link } from '../../sim/character/build';

@@ -30,7 +30,8 @@ export type HalfpipeBadPart = 'landing';
 /**
  * The gallery's runs so far, each a file in public/motions/halfpipe: the crash landing of a back
  * grab (thesis figure 5.19), recognized as a back grab and a crash. The four tricks are pending:
- * none lands yet (the rider leaves the lip turning, balance.ts).
+ * none lands yet (a straight air comes down with only the board on the snow, but the rider's trunk
+ * falls towards the board's leading end as the wall's load comes on: balance.ts attitude).
  */
 export const HALFPIPE_GALLERY_SLOTS: readonly {
   readonly file: string;
