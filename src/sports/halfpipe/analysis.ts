@@ -354,7 +354,11 @@ export function analyzeRun(recording: Recording, pipeName: PipeName): HalfpipeAn
       name,
       crashPart,
       crashAfter: after,
-      problem: `crashed: ${PART_WORDS[crashPart]} touched the snow ${after.toFixed(2)} s after the touchdown`,
+      // the card says "Crash: " before it; at the touchdown's own step the part was what came down first
+      problem:
+        after <= 0
+          ? `${PART_WORDS[crashPart]} touched the snow first`
+          : `${PART_WORDS[crashPart]} touched the snow ${after.toFixed(2)} s after the board`,
       problemKind: 'crash',
     };
   }
