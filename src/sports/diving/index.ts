@@ -36,7 +36,15 @@ export const THESIS_DIVES: readonly string[] = [
 export type DivingBadPart = 'entry' | 'takeoff';
 
 /**
- * Every file of the gallery: a thesis dive is <code>.json; the bad entry (thesis figure 5.6) and
+ * The thesis dives whose gallery file is not <code>.json. 105b.json stays the 5 m dive the
+ * challenges, the bench and the browser tests read, with its hash; from 5 m, with takeoffs from
+ * the feet, a 105B reaches only 104B (its 1.3 s of flight are too short for 2½ somersaults piked
+ * from the 74 kg m²/s a forward takeoff leaves with), so the gallery's 105B is the 10 m one.
+ */
+const GALLERY_FILES: Readonly<Record<string, string>> = { '105B': '105b-10m.json' };
+
+/**
+ * Every file of the gallery: a thesis dive is <code>.json (but GALLERY_FILES); the bad entry (thesis figure 5.6) and
  * the bad takeoff (a back "takeoff" that only pivots off the platform, as a new user made it) are
  * files of their own.
  */
@@ -45,7 +53,7 @@ export const DIVING_GALLERY_SLOTS: readonly {
   readonly code: string;
   readonly bad: DivingBadPart | null;
 }[] = [
-  ...THESIS_DIVES.map((code) => ({ file: `${code.toLowerCase()}.json`, code, bad: null })),
+  ...THESIS_DIVES.map((code) => ({ file: GALLERY_FILES[code] ?? `${code.toLowerCase()}.json`, code, bad: null })),
   { file: '403b-bad-entry.json', code: '403B', bad: 'entry' },
   { file: '201a-bad-takeoff.json', code: '201A', bad: 'takeoff' },
 ];
@@ -101,7 +109,7 @@ export const DIVING: SportDefinition<DivingEnvironment, DivingActionId> = {
     slots: DIVING_GALLERY_SLOTS,
     // dives whose motion does not yet make its number with takeoffs from the feet: made for earlier
     // takeoffs, not yet re-authored for the present ones (issue 9); each re-authored leaves the list
-    pending: ['105B', '305C', '405B', '405C', '407C'],
+    pending: ['305C', '405B', '405C', '407C'],
   },
   presets: {
     dir: 'presets/diving',
