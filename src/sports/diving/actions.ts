@@ -66,9 +66,10 @@ export interface DivingAction {
   readonly y: ActionParam | null;
   /**
    * the command for x and y in real units (see x and y); `facing`, the diver's (takeoffs differ by
-   * it), is the action's own group's when not given
+   * it), is the action's own group's when not given; `after`, the action this one follows (a
+   * takeoff's wind-up: the inward takeoff from the arms-down crouch pushes its own way)
    */
-  readonly command: (x: number, y: number, facing?: Facing) => ActionCommand;
+  readonly command: (x: number, y: number, facing?: Facing, after?: DivingActionId) => ActionCommand;
 }
 
 const STAND_LEAN: ActionParam = {
@@ -161,12 +162,14 @@ function crouch(
 /**
  * How a takeoff moves the arms, knees and head (the hip and the waist are its x). `armSwing` (s):
  * the time the arms and trunk take to reach the takeoff pose (the legs are driven); `knee` (deg):
- * where the driven knees stop extending.
+ * where the driven knees stop extending; `hipHold` (deg): how much more than x the driven hips
+ * stay flexed (0: they extend to x).
  */
 interface TakeoffStyle {
   readonly arms: DivingPose['arms'];
   readonly armSwing: number;
   readonly knee: number;
+  readonly hipHold: number;
 }
 
 /**
@@ -180,7 +183,12 @@ interface TakeoffStyle {
  * stays on the toes while the centre of mass stays behind them, and the same search found back
  * takeoffs of 3.2 m/s up, 0.4 m/s out and 64 N m s backward (scratch search, 200 samples).
  */
-const BACK_TAKEOFF: TakeoffStyle = { arms: { plane: -65, elevation: 80, elbow: 0 }, armSwing: 0.22, knee: 0 };
+const BACK_TAKEOFF: TakeoffStyle = {
+  arms: { plane: -65, elevation: 80, elbow: 0 },
+  armSwing: 0.22,
+  knee: 0,
+  hipHold: 0,
+};
 /**
  * The reverse takeoff (facing the water, rotating back toward the platform) needs what the back
  * one does not: to move out toward the water while it turns back. A vertical push with the centre
@@ -205,6 +213,7 @@ const REVERSE_TAKEOFF: TakeoffStyle = {
   arms: { plane: -65, elevation: 130, elbow: 0 },
   armSwing: 0.3,
   knee: 45,
+  hipHold: 0,
 };
 /**
  * The forward takeoff's arms come down from over the head (crouch arms-up) to reach forward, over
@@ -217,21 +226,70 @@ const FORWARD_TAKEOFF: TakeoffStyle = {
   arms: { plane: -90, elevation: 20, elbow: 0 },
   armSwing: 0.25,
   knee: 0,
+  hipHold: 0,
 };
 
 /**
- * A takeoff, styled by which way the diver faces (fixed by the first stand): "takeoff backward"
- * facing the platform is a back takeoff, facing the water a reverse one; "takeoff forward" is the
- * same for forward and inward takeoffs.
+ * The inward takeoff (facing the platform, somersaulting forward toward it) from the arms-down
+ * crouch. It must move out toward the water while it turns forward: the soles' push toward the
+ * water, below the centre of mass, turns it forward, and a vertical push ahead of the centre of
+ * mass (on the toes, toward the platform) turns it back. Measured with the forward takeoff's
+ * style (the inward dives of the gallery, from the arms-up crouch): 403B from 10 m leaves with
+ * 44.5 kg m^2/s, 403C 42.8, 401C 16.6, the centre of mass over the ankles at the last contact (17
+ * cm behind the toes), 96 N s of the soles' push toward the water giving the rotation; the leg
+ * joints peak at 249, 236 and 229 N m (hip, knee, ankle; of 300, 300 and 250, less at speed), the
+ * waist and the shoulders at their 300 and 100. What a multiple somersault needs from 10 m (1.7 to
+ * 1.75 s in the air): 107C leaves with 75.6 and turns 1275 deg, the 10 m 105B 73.9 and 871 deg
+ * piked, so 405C needs about 53 (900 / 1275 x 75.6), 405B about 76 and 407C about 75. Of 80
+ * sampled presses from the arms-up crouch with the forward style, the best jump (2.4 m/s up or
+ * more, moving out) left with 42.9 (median 32.8); stopping the knees as the reverse takeoff does
+ * took rotation away (25 and 45 deg: best 30 and 9.5: the knees' extension is what pushes the hips
+ * out over the water), and other arm targets and swings changed little (35 to 43); hips held
+ * flexed 30 to 60 deg beyond x gave up to 53, at the cost of the jump. A local search of the
+ * style and the presses together (400 dives from each crouch) found about 60 from either: here
+ * from the arms-down crouch, the arms swinging from behind the hips forward and up over the head
+ * (plane -45, to 150 deg over 0.3 s), the hips held 28 deg more flexed than x and the knees
+ * stopping at 10 deg: a jump of 2.6 m/s up and 0.3 out leaving with 60 kg m^2/s, within the same
+ * strengths (the driven joints cannot push harder than diver.ts allows). That reaches 405C, not
+ * 405B or 407C. Published inward takeoffs: they leave with less angular momentum than forward
+ * ones, the diver leaning toward the platform with the hips pushed back over the water and a
+ * vigorous arm swing giving it (Miller et al. 1989, Int J Sport Biomech 5:60-88, and 1990, J Appl
+ * Biomech 6:283-308, of back and reverse platform takeoffs; Sanders and Wilson 1988, Int J Sport
+ * Biomech 4, of springboard takeoffs; Murtaugh and Miller 2001, J Appl Biomech 17:312-325).
+ * Keyed to the arms-down crouch so that every inward dive from the arms-up crouch, the gallery's
+ * among them, keeps its hash.
+ */
+const INWARD_TAKEOFF: TakeoffStyle = {
+  arms: { plane: -45, elevation: 150, elbow: 0 },
+  armSwing: 0.3,
+  knee: 10,
+  hipHold: 28,
+};
+
+/** A takeoff's style for the diver's facing, and (where it differs) for the crouch it follows. */
+interface StyleRow {
+  readonly facing: Facing;
+  /** the wind-up: the action the takeoff follows (undefined: any) */
+  readonly after?: DivingActionId;
+  readonly style: TakeoffStyle;
+}
+
+/**
+ * A takeoff, styled by which way the diver faces (fixed by the first stand) and by its wind-up:
+ * "takeoff backward" facing the platform is a back takeoff, facing the water a reverse one;
+ * "takeoff forward" is a forward takeoff facing the water and an inward one facing the platform,
+ * which from the arms-down crouch pushes its own way. The first row that matches is used.
  */
 function takeoff(
   id: DivingActionId,
   label: string,
   note: string,
   bend: ActionParam,
-  styles: Readonly<Record<Facing, TakeoffStyle>>,
+  styles: readonly StyleRow[],
   own: Facing,
 ): DivingAction {
+  const styleFor = (facing: Facing, after: DivingActionId | undefined): TakeoffStyle =>
+    styles.find((r) => r.facing === facing && (r.after === undefined || r.after === after))!.style;
   return {
     id,
     label,
@@ -240,10 +298,10 @@ function takeoff(
     phase: 'takeoff',
     x: bend,
     y: JUMP,
-    command: (waist, effort, facing = own) => {
-      const { arms, armSwing, knee } = styles[facing];
+    command: (waist, effort, facing = own, after) => {
+      const { arms, armSwing, knee, hipHold } = styleFor(facing, after);
       return {
-        pose: { hip: waist, knee, ankle: pointedToes, waist: waist / 3, neck: 0, arms },
+        pose: { hip: waist + hipHold, knee, ankle: pointedToes, waist: waist / 3, neck: 0, arms },
         duration: armSwing,
         balance: { lean: null, lateral: null },
         legEffort: effort / 100,
@@ -325,7 +383,11 @@ export const DIVING_ACTIONS: readonly DivingAction[] = [
     'takeoff forward',
     'extend hips, knees and ankles to jump, the arms reaching forward',
     WAIST_BEND,
-    { forward: FORWARD_TAKEOFF, backward: FORWARD_TAKEOFF },
+    [
+      { facing: 'forward', style: FORWARD_TAKEOFF },
+      { facing: 'backward', after: 'crouch-arms-down', style: INWARD_TAKEOFF },
+      { facing: 'backward', style: FORWARD_TAKEOFF },
+    ],
     'forward',
   ),
   takeoff(
@@ -333,7 +395,10 @@ export const DIVING_ACTIONS: readonly DivingAction[] = [
     'takeoff backward',
     'extend hips and ankles, swing the arms back',
     WAIST_ARCH,
-    { backward: BACK_TAKEOFF, forward: REVERSE_TAKEOFF },
+    [
+      { facing: 'backward', style: BACK_TAKEOFF },
+      { facing: 'forward', style: REVERSE_TAKEOFF },
+    ],
     'backward',
   ),
   aerial('pike', 'pike', 'fold at the hips, legs straight', null, () => ({

@@ -76,7 +76,9 @@ export const DIVING_ENGINE: SportEngine<DivingEnvironment, MotionReport> = {
     if (!a) throw new Error(`unknown action "${action}"`);
     // the facing is the first stand's (a takeoff backward facing the water is a reverse one)
     const facing = DIVING_ACTION_BY_ID.get(before[0] as DivingActionId)?.facing;
-    return divingPose(a.command(paramValue(a.x, x), paramValue(a.y, y), facing).pose);
+    // and a takeoff's wind-up is the action before it (the inward takeoff from the arms-down crouch)
+    const after = before[before.length - 1] as DivingActionId | undefined;
+    return divingPose(a.command(paramValue(a.x, x), paramValue(a.y, y), facing, after).pose);
   },
   live: {
     phase: (simulation) => {

@@ -53,7 +53,11 @@ export const DIVING_GALLERY_SLOTS: readonly {
   readonly code: string;
   readonly bad: DivingBadPart | null;
 }[] = [
-  ...THESIS_DIVES.map((code) => ({ file: GALLERY_FILES[code] ?? `${code.toLowerCase()}.json`, code, bad: null })),
+  ...THESIS_DIVES.map((code) => ({
+    file: GALLERY_FILES[code] ?? `${code.toLowerCase()}.json`,
+    code,
+    bad: null,
+  })),
   { file: '403b-bad-entry.json', code: '403B', bad: 'entry' },
   { file: '201a-bad-takeoff.json', code: '201A', bad: 'takeoff' },
 ];

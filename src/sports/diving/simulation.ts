@@ -234,7 +234,12 @@ export class DiveSimulation {
       this.limp = null;
       this.physics.world.gravity.set(0, -GRAVITY, 0);
     }
-    const command = action.command(paramValue(action.x, x), paramValue(action.y, y), this.facing);
+    const command = action.command(
+      paramValue(action.x, x),
+      paramValue(action.y, y),
+      this.facing,
+      this.current?.id,
+    );
     const effort = command.legEffort;
     this.pose.setPhase(action.phase, effort === undefined ? null : { dofs: LEG_DOFS, effort }, this.time);
     this.pose.moveTo(divingPose(command.pose), this.time, command.duration);
