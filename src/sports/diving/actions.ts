@@ -246,12 +246,16 @@ const FORWARD_TAKEOFF: TakeoffStyle = {
  * took rotation away (25 and 45 deg: best 30 and 9.5: the knees' extension is what pushes the hips
  * out over the water), and other arm targets and swings changed little (35 to 43); hips held
  * flexed 30 to 60 deg beyond x gave up to 53, at the cost of the jump. A local search of the
- * style and the presses together (400 dives from each crouch) found about 60 from either: here
- * from the arms-down crouch, the arms swinging from behind the hips forward and up over the head
- * (plane -45, to 150 deg over 0.3 s), the hips held 28 deg more flexed than x and the knees
- * stopping at 10 deg: a jump of 2.6 m/s up and 0.3 out leaving with 60 kg m^2/s, within the same
- * strengths (the driven joints cannot push harder than diver.ts allows). That reaches 405C, not
- * 405B or 407C. Published inward takeoffs: they leave with less angular momentum than forward
+ * style and the presses together (400 dives from each crouch) found about 60 from either, but
+ * leaving at 0.2 to 0.3 m/s out, too slow: the tuck then strikes the platform. Asked to move out
+ * at 0.7 m/s and tuck clear of the platform, it found this style, from the arms-down crouch: the
+ * arms swinging from behind the hips forward and up over the head (plane -42, to 146 deg over
+ * 0.29 s), the hips held 22 deg more flexed than x and the knees stopping at 13 deg, a jump of 2.5
+ * m/s up and 0.9 out leaving with 52.7 kg m^2/s (tests/sports/inwardTakeoff.test.ts; 60.6 from a
+ * press that moves out at 0.23 m/s), within the same strengths (the driven joints cannot push
+ * harder than diver.ts allows: knee 300, hip 212, ankle 226 N m at their peaks). That is about
+ * what 405C needs, not 405B or 407C.
+ * Published inward takeoffs: they leave with less angular momentum than forward
  * ones, the diver leaning toward the platform with the hips pushed back over the water and a
  * vigorous arm swing giving it (Miller et al. 1989, Int J Sport Biomech 5:60-88, and 1990, J Appl
  * Biomech 6:283-308, of back and reverse platform takeoffs; Sanders and Wilson 1988, Int J Sport
@@ -260,10 +264,10 @@ const FORWARD_TAKEOFF: TakeoffStyle = {
  * among them, keeps its hash.
  */
 const INWARD_TAKEOFF: TakeoffStyle = {
-  arms: { plane: -45, elevation: 150, elbow: 0 },
-  armSwing: 0.3,
-  knee: 10,
-  hipHold: 28,
+  arms: { plane: -42, elevation: 146, elbow: 0 },
+  armSwing: 0.29,
+  knee: 13,
+  hipHold: 22,
 };
 
 /** A takeoff's style for the diver's facing, and (where it differs) for the crouch it follows. */
