@@ -6,7 +6,7 @@
 import type { MotionDocument } from '../motion/document';
 import { engineOf, type SportTypes } from '../sports/engines';
 import type { SportRun } from '../sports/engine';
-import { recordingHash } from './report';
+import { recordingHash } from '../sports/diving/analysis/report';
 
 /** Hash of every recorded state of a run. */
 export const runHash = (run: SportRun): string => recordingHash(run.simulation.recording);

@@ -1,7 +1,7 @@
 /**
  * npm run author -- FILE.json [--code 101A] [--platform 5|10] [--evals 1500] [--workers 2]
  * [--seed 1] [--lambda 8] [--sigma 0.2] [--until-met] [--out FILE]: re-authors a gallery dive by
- * search so that it meets the gallery's targets (src/analysis/galleryTargets.ts: its own dive
+ * search so that it meets the gallery's targets (src/sports/diving/analysis/galleryTargets.ts: its own dive
  * number and valid, a takeoff from the feet, a rise of 0.3 m, at most 10° at first contact and 10°
  * RMS through the water). The file's actions stay, in their order; the search moves their times, x
  * and y (src/analysis/search.ts, a seeded (1+lambda) evolution strategy whose generations run on
@@ -23,8 +23,8 @@ import {
   versionOneText,
   withEvents,
   type Evaluation,
-} from '../analysis/authoring';
-import { parseDiveCode } from '../analysis/galleryTargets';
+} from '../sports/diving/analysis/authoring';
+import { parseDiveCode } from '../sports/diving/analysis/galleryTargets';
 import { minimize } from '../analysis/search';
 import { authorPool } from '../worker/authorPool';
 

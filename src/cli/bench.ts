@@ -20,7 +20,7 @@ import { MOTION_VERSION, motionOfSport, parseMotionJson, type MotionDocument } f
 import { simulateMotion } from '../analysis/motionRun';
 import type { DivingMotion } from '../sports/diving';
 import { simulateDive } from '../sports/diving/simulateDive';
-import { diveInput } from '../analysis/report';
+import { diveInput } from '../sports/diving/analysis/report';
 import { optimizeEvent } from '../analysis/optimize';
 import { nodeOptimizerPool } from '../worker/optimizerNode';
 import { poolSizeFor } from '../analysis/optimizePool';

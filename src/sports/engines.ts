@@ -13,7 +13,7 @@ import { HALFPIPE_ENGINE, type HalfpipeReport } from './halfpipe/engine';
 import type { HalfpipeEnvironment } from './halfpipe';
 import { PLAYGROUND_ENGINE, type PlaygroundReport } from './playground/engine';
 import type { PlaygroundEnvironment } from './playground';
-import type { MotionReport } from '../analysis/report';
+import type { MotionReport } from './diving/analysis/report';
 
 /** Each sport's environment and report types, by id. */
 export interface SportTypes {

@@ -9,7 +9,7 @@ import { createRequire } from 'node:module';
 import { dirname, join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { Worker } from 'node:worker_threads';
-import { evaluateMotion, type Evaluation } from '../analysis/authoring';
+import { evaluateMotion, type Evaluation } from '../sports/diving/analysis/authoring';
 import type { DivingMotion } from '../sports/diving';
 
 export interface AuthorRequest {

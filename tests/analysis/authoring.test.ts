@@ -1,5 +1,5 @@
 /**
- * The authoring tool's encoding (src/analysis/authoring.ts): a gallery file's events as variables
+ * The authoring tool's encoding (src/sports/diving/analysis/authoring.ts): a gallery file's events as variables
  * and back, rounded as files are (times increasing in whole ms at least 10 ms apart within 60 s, x
  * and y to 3 decimals in [0, 1]); the version-1 file text reads back as the same motion; the dive
  * number from a file name; one evaluation of a gallery dive agrees with the targets it reports.
@@ -16,7 +16,7 @@ import {
   variablesOf,
   versionOneText,
   withEvents,
-} from '../../src/analysis/authoring';
+} from '../../src/sports/diving/analysis/authoring';
 import { motionOfSport, parseMotionJson } from '../../src/motion/document';
 
 const doc = motionOfSport(parseMotionJson(readFileSync('public/motions/diving/405b.json', 'utf8')), 'diving');

@@ -14,7 +14,7 @@ import {
   outcomeScore,
   type FailureKind,
 } from '../../src/sports/diving/coaching';
-import type { MotionReport } from '../../src/analysis/report';
+import type { MotionReport } from '../../src/sports/diving/analysis/report';
 import type { MotionEventData } from '../../src/worker/protocol';
 import { motionOfSport, parseMotionJson } from '../../src/motion/document';
 /** The report of a dive on 5 m (diving's coaching reads diving's report) */

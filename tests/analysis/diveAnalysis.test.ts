@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { analyzeDive } from '../../src/analysis/diveAnalysis';
+import { analyzeDive } from '../../src/sports/diving/analysis/diveAnalysis';
 import { GRAVITY, held, smoothStep, steadyRotation, syntheticDive } from './syntheticDive';
 
 const DEG = Math.PI / 180;

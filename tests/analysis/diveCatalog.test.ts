@@ -1,5 +1,10 @@
 import { describe, expect, it } from 'vitest';
-import { degreeOfDifficulty, diveCode, diveName, type DiveNumber } from '../../src/analysis/diveCatalog';
+import {
+  degreeOfDifficulty,
+  diveCode,
+  diveName,
+  type DiveNumber,
+} from '../../src/sports/diving/analysis/diveCatalog';
 
 const dives: readonly (readonly [DiveNumber, string, string])[] = [
   [{ direction: 1, halfSomersaults: 1, halfTwists: 0, position: 'A' }, '101A', 'forward dive straight'],

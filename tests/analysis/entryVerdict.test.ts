@@ -5,8 +5,8 @@
  * card, the optimizer and the CLI share.
  */
 import { describe, expect, it } from 'vitest';
-import { analyzeDive } from '../../src/analysis/diveAnalysis';
-import { senseOf } from '../../src/analysis/entryMeasures';
+import { analyzeDive } from '../../src/sports/diving/analysis/diveAnalysis';
+import { senseOf } from '../../src/sports/diving/analysis/entryMeasures';
 import {
   ACCEPTABLE_CONTACT_ANGLE,
   ACCEPTABLE_WATER_ANGLE,
@@ -15,7 +15,7 @@ import {
   FLAT_CONTACT_ANGLE,
   judgeEntry,
   type EntryNumbers,
-} from '../../src/analysis/entryVerdict';
+} from '../../src/sports/diving/analysis/entryVerdict';
 import {
   ENTRY_LABELS,
   contactText,
@@ -23,8 +23,8 @@ import {
   entrySummary,
   verdictText,
   waterText,
-} from '../../src/analysis/entryWords';
-import { reportFor } from '../../src/analysis/report';
+} from '../../src/sports/diving/analysis/entryWords';
+import { reportFor } from '../../src/sports/diving/analysis/report';
 import { steadyRotation, syntheticDive, type DiveSpec } from './syntheticDive';
 
 /** s: about when the head of the synthetic diver reaches the water */

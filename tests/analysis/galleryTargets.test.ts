@@ -1,5 +1,5 @@
 /**
- * The gallery's targets (src/analysis/galleryTargets.ts) on hand-made report and takeoff pairs:
+ * The gallery's targets (src/sports/diving/analysis/galleryTargets.ts) on hand-made report and takeoff pairs:
  * met only when all five hold, one failure per missed target, a penalty ordered by weight (a wrong
  * dive number above an invalid dive above a takeoff problem above the rise and the angles), and a
  * score that puts every met dive before every missed one, the smaller angle through the water first.
@@ -13,7 +13,7 @@ import {
   parseDiveCode,
   type TargetReport,
   type TargetTakeoff,
-} from '../../src/analysis/galleryTargets';
+} from '../../src/sports/diving/analysis/galleryTargets';
 
 const rad = Math.PI / 180;
 /** a report with an entry of `rms` deg RMS through the water */

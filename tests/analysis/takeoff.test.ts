@@ -6,7 +6,7 @@
 import { describe, expect, it } from 'vitest';
 import { CONTACT_FRAME_HEADER, CONTACT_SLOT, type ContactFrames } from '../../src/sim/contactLog';
 import type { Recording } from '../../src/sim/recording';
-import { analyzeTakeoff, FROM_FEET_SHARE, MAX_FORCE_BW } from '../../src/analysis/takeoff';
+import { analyzeTakeoff, FROM_FEET_SHARE, MAX_FORCE_BW } from '../../src/sports/diving/analysis/takeoff';
 import { simulateMotion } from '../../src/analysis/motionRun';
 import { motionOfSport, parseMotion } from '../../src/motion/document';
 

@@ -8,7 +8,7 @@
 import { expect } from 'vitest';
 import type { BrowserContext, Page } from 'playwright-core';
 import type { SessionState, SessionStatus } from '../../src/state/sessionStore';
-import type { MotionReport } from '../../src/analysis/report';
+import type { MotionReport } from '../../src/sports/diving/analysis/report';
 import { collectProblems } from './browser';
 import { PAD_INSET_PX } from '../../src/ui/padMath';
 import { GUIDE_SEEN_KEY } from '../../src/ui/help/guide';

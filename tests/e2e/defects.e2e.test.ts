@@ -6,7 +6,7 @@
  * whole; close events' timeline labels do not overlap; the result card's fold does not carry over;
  * the coach's change, applied, is the edit it names and gives the outcome it said.
  */
-import type { MotionReport } from '../../src/analysis/report';
+import type { MotionReport } from '../../src/sports/diving/analysis/report';
 import { describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { browserForFile } from './browser';

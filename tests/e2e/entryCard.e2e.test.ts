@@ -2,7 +2,7 @@
  * The result card's entry in headless Chromium, for the back dive a new user makes on 5 m (stand
  * backward, crouch arms down, take off backward, straight extension), opened from a share link:
  * the card names exactly one angle at first contact and one through the water, each the report's
- * own number in the shared words (src/analysis/entryWords.ts), any other degree figure on it is a
+ * own number in the shared words (src/sports/diving/analysis/entryWords.ts), any other degree figure on it is a
  * limit of the one verdict, which is the report's; and the card says the dive was not a real
  * takeoff, as the report's takeoff analysis finds.
  */
@@ -14,8 +14,11 @@ import { expectJudgesScore } from './judgesScore';
 import { RESULTS_DIR } from './measurements';
 import { encodeMotionLink } from '../../src/motion/link';
 import type { MotionDocument } from '../../src/motion/document';
-import type { MotionReport } from '../../src/analysis/report';
-import { ACCEPTABLE_CONTACT_ANGLE, ACCEPTABLE_WATER_ANGLE } from '../../src/analysis/entryVerdict';
+import type { MotionReport } from '../../src/sports/diving/analysis/report';
+import {
+  ACCEPTABLE_CONTACT_ANGLE,
+  ACCEPTABLE_WATER_ANGLE,
+} from '../../src/sports/diving/analysis/entryVerdict';
 import {
   ENTRY_LABELS,
   ENTRY_LIMITS,
@@ -23,7 +26,7 @@ import {
   maxText,
   verdictText,
   waterText,
-} from '../../src/analysis/entryWords';
+} from '../../src/sports/diving/analysis/entryWords';
 
 const url = inject('appUrl');
 const browser = browserForFile();

@@ -6,7 +6,7 @@
  * message and no unrelated stored motion; `?` opens the keyboard help and every page-wide shortcut
  * does what it says; idle, the 3D view draws next to nothing; the water reflects.
  */
-import type { MotionReport } from '../../src/analysis/report';
+import type { MotionReport } from '../../src/sports/diving/analysis/report';
 import { afterAll, describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { browserForFile } from './browser';

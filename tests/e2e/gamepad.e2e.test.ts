@@ -7,7 +7,7 @@
  * stick set. Offline, Start plays the recording and a face button inserts its pad's action at the
  * cursor, as a click would.
  */
-import type { MotionReport } from '../../src/analysis/report';
+import type { MotionReport } from '../../src/sports/diving/analysis/report';
 import { describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { browserForFile } from './browser';

@@ -8,8 +8,8 @@
  * same platform: the first races the second live as its ghost, and the second is compared with the
  * first. No console errors.
  */
-import type { MotionReport } from '../../src/analysis/report';
-import { contactText } from '../../src/analysis/entryWords';
+import type { MotionReport } from '../../src/sports/diving/analysis/report';
+import { contactText } from '../../src/sports/diving/analysis/entryWords';
 import { describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { browserForFile } from './browser';

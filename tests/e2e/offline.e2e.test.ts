@@ -6,7 +6,7 @@
  * marker dragged with the mouse retimes its event, the motion downloads as a .json file, and a
  * pad press inserts its action at the cursor.
  */
-import type { MotionReport } from '../../src/analysis/report';
+import type { MotionReport } from '../../src/sports/diving/analysis/report';
 import { readFileSync } from 'node:fs';
 import { describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';

@@ -10,7 +10,7 @@
  */
 import { describe, expect, inject, it } from 'vitest';
 import type { Page } from 'playwright-core';
-import { ENTRY_LABELS } from '../../src/analysis/entryWords';
+import { ENTRY_LABELS } from '../../src/sports/diving/analysis/entryWords';
 import { browserForFile } from './browser';
 import { openApp, waitForRecording } from './appPage';
 import { recordMeasurement, RESULTS_DIR } from './measurements';

@@ -6,7 +6,7 @@
 import { describe, expect, it } from 'vitest';
 import { motionCsv, wholeBodyInertia } from '../../src/export/csv';
 import { shippedRecording } from './recordings';
-import { analyzeDive } from '../../src/analysis/diveAnalysis';
+import { analyzeDive } from '../../src/sports/diving/analysis/diveAnalysis';
 
 function table(text: string) {
   expect(text.endsWith('\r\n')).toBe(true);

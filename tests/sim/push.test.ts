@@ -16,7 +16,7 @@ import type { SportSimulation } from '../../src/sports/engine';
 import { OnlineSession } from '../../src/worker/session';
 import { OfflineMotion } from '../../src/worker/offline';
 import type { SportSetting } from '../../src/sports';
-import { recordingHash } from '../../src/analysis/report';
+import { recordingHash } from '../../src/sports/diving/analysis/report';
 import { EventEvaluator, planOptimization } from '../../src/analysis/optimize';
 import { runCli } from '../support/cli';
 

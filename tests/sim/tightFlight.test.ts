@@ -20,7 +20,7 @@ import type { Grip } from '../../src/sim/grip';
 import { handsOnShins } from '../../src/sports/diving/handGrip';
 import { parseMotionFileText } from '../../src/motion/file';
 import { motionOfSport } from '../../src/motion/document';
-import { diveInput } from '../../src/analysis/report';
+import { diveInput } from '../../src/sports/diving/analysis/report';
 import { DiveSimulation } from '../../src/sports/diving/simulation';
 import { endStepFor, runEvents } from '../../src/sports/diving/simulateDive';
 import { divingPose } from '../../src/sports/diving/pose';

@@ -16,15 +16,15 @@ import {
   type BuiltGallery,
 } from '../../src/cli/galleryBuild';
 import { galleryBuildOf } from '../../src/cli/galleries';
-import { diveCode, parseDiveCode } from '../../src/analysis/diveCatalog';
-import { CLEAN_CONTACT_ANGLE } from '../../src/analysis/entryVerdict';
+import { diveCode, parseDiveCode } from '../../src/sports/diving/analysis/diveCatalog';
+import { CLEAN_CONTACT_ANGLE } from '../../src/sports/diving/analysis/entryVerdict';
 import { readManifest, type GalleryManifest } from '../../src/ui/gallery/galleryManifest';
 import { DIVING_GALLERY_VIEW, type DivingGalleryEntry } from '../../src/ui/gallery/sports/diving';
-import { MAX_ENTRY_ANGLE, MAX_ENTRY_RMS, MIN_RISE } from '../../src/analysis/galleryTargets';
+import { MAX_ENTRY_ANGLE, MAX_ENTRY_RMS, MIN_RISE } from '../../src/sports/diving/analysis/galleryTargets';
 import { DIVING, DIVING_GALLERY_SLOTS as GALLERY_SLOTS, THESIS_DIVES } from '../../src/sports/diving';
 
 /**
- * Gallery dives that meet the gallery's targets (src/analysis/galleryTargets.ts: a takeoff from
+ * Gallery dives that meet the gallery's targets (src/sports/diving/analysis/galleryTargets.ts: a takeoff from
  * the feet, a rise of at least 0.3 m, at most 10° at first contact and 10° RMS through the water;
  * issue 9). Each dive re-authored to meet them joins this list (the test below fails until it is
  * added), and none may leave it.

@@ -6,7 +6,7 @@
 import { describe, expect, it } from 'vitest';
 import { Vec3 } from 'cannon-es';
 import { simulateDive } from '../../src/sports/diving/simulateDive';
-import { analyzeDive } from '../../src/analysis/diveAnalysis';
+import { analyzeDive } from '../../src/sports/diving/analysis/diveAnalysis';
 import { FALLEN_MARGIN } from '../../src/sports/diving/simulation';
 import { centerOfMass } from '../../src/sim/character/measure';
 

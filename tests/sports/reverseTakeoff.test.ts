@@ -6,7 +6,7 @@
 import { describe, expect, it } from 'vitest';
 import { DIVING_ACTION_BY_ID } from '../../src/sports/diving/actions';
 import { simulateDive } from '../../src/sports/diving/simulateDive';
-import { analyzeTakeoff } from '../../src/analysis/takeoff';
+import { analyzeTakeoff } from '../../src/sports/diving/analysis/takeoff';
 import { angularMomentum, statesAt } from '../../src/analysis/bodyKinematics';
 
 describe('the reverse takeoff', () => {

@@ -4,7 +4,7 @@ import { readFileSync } from 'node:fs';
 import { Vec3 } from 'cannon-es';
 import { motionOfSport, parseMotionJson } from '../../src/motion/document';
 import { simulateDive } from '../../src/sports/diving/simulateDive';
-import { diveInput } from '../../src/analysis/report';
+import { diveInput } from '../../src/sports/diving/analysis/report';
 import { makePlatform, PLATFORM_LENGTH, PLATFORM_WIDTH } from '../../src/sports/diving/environment';
 import { UNDERWATER_MARGIN } from '../../src/sports/diving/simulation';
 import { centerOfMass } from '../../src/sim/character/measure';

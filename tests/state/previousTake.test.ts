@@ -9,7 +9,7 @@ import type { SportSetting } from '../../src/sports';
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { motionOfSport, parseMotionJson } from '../../src/motion/document';
-import type { MotionReport } from '../../src/analysis/report';
+import type { MotionReport } from '../../src/sports/diving/analysis/report';
 import {
   continuesMotion,
   noTakes,

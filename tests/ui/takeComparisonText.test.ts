@@ -3,7 +3,7 @@
  * contact, through the water), the entry's verdict, all from the report in entryWords' vocabulary.
  */
 import { describe, expect, it } from 'vitest';
-import type { MotionReport } from '../../src/analysis/report';
+import type { MotionReport } from '../../src/sports/diving/analysis/report';
 import type { Take } from '../../src/state/previousTake';
 import { comparisonText, takeOutcomeText } from '../../src/ui/takeComparisonText';
 import { diveVerdictWords } from '../../src/ui/results/divingOutcome';

@@ -6,7 +6,7 @@
 import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { motionOfSport, parseMotionJson } from '../../src/motion/document';
-import { recordingHash } from '../../src/analysis/report';
+import { recordingHash } from '../../src/sports/diving/analysis/report';
 import { simulateDive } from '../../src/sports/diving/simulateDive';
 import type { DiveEvent } from '../../src/sports/diving/simulation';
 import { firstChange, OfflineMotion } from '../../src/worker/offline';

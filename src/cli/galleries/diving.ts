@@ -4,7 +4,7 @@
  * with the official name and DD of the number it is meant to be for the file's platform, what was
  * recognized, the entry angle, the rise and the flight time; the diver's stick figure.
  */
-import { degreeOfDifficulty, diveName, parseDiveCode } from '../../analysis/diveCatalog';
+import { degreeOfDifficulty, diveName, parseDiveCode } from '../../sports/diving/analysis/diveCatalog';
 import type { DivingGalleryEntry } from '../../ui/gallery/sports/diving';
 import { HUMAN_FIGURE, round, type SportGalleryBuild } from '../galleryBuild';
 

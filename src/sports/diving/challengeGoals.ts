@@ -3,8 +3,8 @@
  * catalogue, and limits on the entry (the angle from vertical at first contact and through the
  * water, deg) and on the take-off's rise (m), each read from the dive's report.
  */
-import { diveName, isListedDive, parseDiveCode } from '../../analysis/diveCatalog';
-import type { MotionReport } from '../../analysis/report';
+import { diveName, isListedDive, parseDiveCode } from './analysis/diveCatalog';
+import type { MotionReport } from './analysis/report';
 import type { SportGoals } from '../challengeGoal';
 
 export const DIVING_GOALS: SportGoals<MotionReport> = {

@@ -5,7 +5,7 @@
  * the way a coach would say it: "extend 0.08 s earlier"), how good an outcome is, and an outcome
  * in the card's words.
  */
-import type { MotionReport } from '../../analysis/report';
+import type { MotionReport } from './analysis/report';
 import type { CoachCandidate, SportCoach } from '../coach';
 import { repointed, retimed, seconds } from '../coach';
 import type { EngineEvent } from '../engine';

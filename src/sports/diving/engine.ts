@@ -1,11 +1,11 @@
 /**
  * Platform diving's engine on the seam (src/sports/engine.ts): the diver of tables A.1/A.2 on the
  * platform over the pool (./simulation.ts), its runner (./simulateDive.ts), the dive recognizer
- * (src/analysis/diveAnalysis.ts) and the thesis's entry cost as the optimizer's metric. A thin
+ * (src/sports/diving/analysis/diveAnalysis.ts) and the thesis's entry cost as the optimizer's metric. A thin
  * adapter: every number comes from the code it names, so a dive simulates exactly as before.
  */
-import { analyzeDive, DIVE_PROBLEM_KINDS } from '../../analysis/diveAnalysis';
-import { reportFor, type MotionReport } from '../../analysis/report';
+import { analyzeDive, DIVE_PROBLEM_KINDS } from './analysis/diveAnalysis';
+import { reportFor, type MotionReport } from './analysis/report';
 import type { SportEngine, SportSimulation } from '../engine';
 import type { DivingActionId } from './actionIds';
 import { DIVING_ACTION_BY_ID, paramValue } from './actions';

@@ -12,7 +12,7 @@ import { DIVING_ACTIONS, sequenceProblem } from './actions';
 import type { DivingActionId } from './actionIds';
 import type { PlatformHeight } from './environment';
 import { DIVER_LANDMARKS } from './landmarks';
-import { ENTRY_COST_MEANING, ENTRY_LABELS, costText } from '../../analysis/entryWords';
+import { ENTRY_COST_MEANING, ENTRY_LABELS, costText } from './analysis/entryWords';
 import { FIVE_DEGREES } from '../metricWords';
 
 /** A motion document of a dive (what diving's own tools read: authoring, the bench, the gallery). */

@@ -3,7 +3,7 @@
  * in half points, the 2 highest and 2 lowest dropped, the middle 3 summed and multiplied by the
  * dive's DD (World Aquatics Competition Regulations; a panel of 5 drops the highest and lowest:
  * ../shared/domain/reference.md A3). The DD is the dive catalogue's for the platform
- * (../shared/domain/dives.json, src/analysis/diveCatalog.ts), as the report carries it.
+ * (../shared/domain/dives.json, src/sports/diving/analysis/diveCatalog.ts), as the report carries it.
  *
  * The rules judge the take-off ("bold, high, a safe distance"), the flight ("position shapes crisp,
  * held long enough to identify") and the entry ("vertical or nearly so, body straight"), and give
@@ -15,15 +15,15 @@
  *   the hips stayed from 180 deg, pike (B) by how closed the hips were, tuck (C) by the hips and
  *   the knees' flexion together;
  * - entry: the mean of the angle from vertical at first contact and the RMS angle through the
- *   water (deg, src/analysis/entryWords.ts).
+ *   water (deg, src/sports/diving/analysis/entryWords.ts).
  * A dive the analysis calls invalid (no real take-off, the wrong end first, flat) is a failed dive.
  * Each judge weighs the three parts differently (the panel table): real panels differ, and
  * dropping the extremes is the rule's answer to that.
  */
 import { clamp, markAt, panelScore, toStep, type MarkTable } from '../../analysis/judgesPanel';
-import type { MotionReport } from '../../analysis/report';
-import type { DivePosition } from '../../analysis/diveCatalog';
-import { contactText, waterText } from '../../analysis/entryWords';
+import type { MotionReport } from './analysis/report';
+import type { DivePosition } from './analysis/diveCatalog';
+import { contactText, waterText } from './analysis/entryWords';
 import type { ScoreElement, SportJudge, SportScore } from '../judge';
 
 /** points for the rise (m) */
@@ -136,7 +136,7 @@ export function diveElements(r: MotionReport): ScoreElement[] {
       measured:
         r.entryAngle === null
           ? 'no entry'
-          : // the entry's angles in the card's own words (src/analysis/entryWords.ts)
+          : // the entry's angles in the card's own words (src/sports/diving/analysis/entryWords.ts)
             `${contactText(r.entryAngle, r.entryContactSense)} at first contact, ${waterText(r.entryRmsAngle, r.entrySense)} through the water`,
       mark: (markAt(CONTACT_MARKS, contact) + markAt(THROUGH_WATER_MARKS, water)) / 2,
       max: 10,

@@ -1,13 +1,13 @@
 /**
  * The optimizer panel's words and numbers: a parameter's value in its units, the entry cost C in
  * rad² with the angle through the water it amounts to (the words the result card and the CLI use,
- * src/analysis/entryWords.ts), and the timing window (how forgiving the timing is) in a sentence.
+ * src/sports/diving/analysis/entryWords.ts), and the timing window (how forgiving the timing is) in a sentence.
  */
 import type { OptimizeResult, Parameter } from '../../analysis/optimize';
 import { sameEvents } from '../../state/timelineEdits';
 import type { MotionEventData } from '../../worker/protocol';
 
-export { costText, ENTRY_COST_MEANING } from '../../analysis/entryWords';
+export { costText, ENTRY_COST_MEANING } from '../../sports/diving/analysis/entryWords';
 
 export const PARAMETER_NAMES: Readonly<Record<Parameter, string>> = {
   t: 'time',

@@ -3,11 +3,17 @@
  * measured (at first contact; through the water, RMS, with the largest angle reached), one verdict
  * on the entry from both, flight time, peak height and the takeoff's figures; what else made it no
  * valid dive; what to try, and the one change most likely to help as a button (Coaching). In the
- * vocabulary of src/analysis/entryWords.ts, from the report alone.
+ * vocabulary of src/sports/diving/analysis/entryWords.ts, from the report alone.
  */
-import type { MotionReport } from '../../analysis/report';
-import { isEntryFault } from '../../analysis/entryVerdict';
-import { ENTRY_LABELS, contactText, maxText, verdictText, waterText } from '../../analysis/entryWords';
+import type { MotionReport } from '../../sports/diving/analysis/report';
+import { isEntryFault } from '../../sports/diving/analysis/entryVerdict';
+import {
+  ENTRY_LABELS,
+  contactText,
+  maxText,
+  verdictText,
+  waterText,
+} from '../../sports/diving/analysis/entryWords';
 import { Coaching } from '../Coaching';
 import { diveExplained, diveOutcomeText } from './divingOutcome';
 import { fixed, type ResultView } from './resultView';
@@ -67,7 +73,7 @@ export const DIVING_RESULT: ResultView<MotionReport> = {
   valid: (report) => report.valid,
   title: (report) => (report.valid ? report.name : 'not a valid dive'),
   Details: DivingDetails,
-  // beside the entry's verdict: a takeoff that was none (src/analysis/takeoff.ts), and the
+  // beside the entry's verdict: a takeoff that was none (src/sports/diving/analysis/takeoff.ts), and the
   // analysis's reason the dive is no valid one (e.g. "flat on the front" names the side)
   faults: (report) => {
     const takeoff = report.takeoff?.problem ?? null;

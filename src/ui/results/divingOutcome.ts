@@ -1,11 +1,11 @@
 /**
  * A dive's outcome in a few words, for setting the previous take beside the current one: the dive
  * number, the entry's two angles to a tenth of a degree (at first contact, through the water) and
- * the entry's verdict, all from the report in the words of src/analysis/entryWords.ts, e.g.
+ * the entry's verdict, all from the report in the words of src/sports/diving/analysis/entryWords.ts, e.g.
  * "105B, first contact 1.7° over, through the water 19.4° RMS over (acceptable)".
  */
-import type { MotionReport } from '../../analysis/report';
-import { contactText, VERDICT_WORDS, verdictText, waterText } from '../../analysis/entryWords';
+import type { MotionReport } from '../../sports/diving/analysis/report';
+import { contactText, VERDICT_WORDS, verdictText, waterText } from '../../sports/diving/analysis/entryWords';
 
 /** The entry's verdict in a word or two, or why there is none. */
 export function diveVerdictWords(report: MotionReport): string {

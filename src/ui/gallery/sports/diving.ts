@@ -3,7 +3,7 @@
  * off the board and the entry angle; the bad entry (thesis figure 5.6) with its verdict; a dive
  * whose motion no longer makes its number with takeoffs from the feet says so (issue 9).
  */
-import { diveName, parseDiveCode } from '../../../analysis/diveCatalog';
+import { diveName, parseDiveCode } from '../../../sports/diving/analysis/diveCatalog';
 
 import { nullableNumber, nullableString, type GalleryEntryBase } from '../galleryManifest';
 import { ddText, type GalleryView } from './view';

@@ -2,7 +2,7 @@
  * Dive numbers and names (reference A1) and the degree of difficulty from dives.json for a platform
  * height (m). Counts are HALF somersaults and HALF twists, as in the 3rd and 4th digits.
  */
-import divesData from '../sports/diving/data/dives.json';
+import divesData from '../data/dives.json';
 
 /** Group of an untwisted dive, or the underlying group (2nd digit) of a twisting one. */
 export type DiveDirection = 1 | 2 | 3 | 4;

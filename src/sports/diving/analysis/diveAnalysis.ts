@@ -6,7 +6,7 @@
  *
  * World frame: y up, water surface y = 0, platform front edge z = 0, water towards +z.
  */
-import type { Recording } from '../sim/recording';
+import type { Recording } from '../../../sim/recording';
 import {
   type BodyStates,
   bodyIndex,
@@ -16,7 +16,7 @@ import {
   statesAt,
   frameStates,
   worldAxis,
-} from './bodyKinematics';
+} from '../../../analysis/bodyKinematics';
 import {
   type DiveDirection,
   type DivePosition,
@@ -25,10 +25,10 @@ import {
   diveName,
   isListedDive,
 } from './diveCatalog';
-import { angleBetween, cross, dot, lerp, normalize, sub, type Vec3 } from './vec3';
+import { angleBetween, cross, dot, lerp, normalize, sub, type Vec3 } from '../../../analysis/vec3';
 import { measureEntry, type EntryMeasures } from './entryMeasures';
 import { analyzeTakeoff, type TakeoffAnalysis } from './takeoff';
-import { DIVER_LANDMARKS } from '../sports/diving/landmarks';
+import { DIVER_LANDMARKS } from '../landmarks';
 
 /** s: a flight position counts only if held at least this long. */
 export const POSITION_HOLD_TIME = 0.15;

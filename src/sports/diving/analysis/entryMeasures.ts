@@ -9,10 +9,10 @@
  *
  * World frame: y up, water surface y = 0. Angles in deg unless named rad.
  */
-import type { Recording } from '../sim/recording';
-import { bodyIndex, statesAt, type BodyStates } from './bodyKinematics';
-import { angleBetween, cross, dot, lerp, norm, sub, type Vec3 } from './vec3';
-import type { Landmarks } from '../sports/sport';
+import type { Recording } from '../../../sim/recording';
+import { bodyIndex, statesAt, type BodyStates } from '../../../analysis/bodyKinematics';
+import { angleBetween, cross, dot, lerp, norm, sub, type Vec3 } from '../../../analysis/vec3';
+import type { Landmarks } from '../../sport';
 
 /** deg: an entry further than this from vertical is flat. */
 export const FLAT_ENTRY_ANGLE = 45;

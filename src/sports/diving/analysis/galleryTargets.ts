@@ -2,7 +2,7 @@
  * What a gallery dive must reach (the targets `npm run author` searches for) and one penalty that
  * says how far a simulated dive is from them:
  *   1. recognized as its own dive number, and a valid dive;
- *   2. a real takeoff, from the feet (src/analysis/takeoff.ts);
+ *   2. a real takeoff, from the feet (src/sports/diving/analysis/takeoff.ts);
  *   3. the centre of mass rising at least MIN_RISE m after the last contact;
  *   4. at most MAX_ENTRY_ANGLE deg from vertical at first water contact;
  *   5. at most MAX_ENTRY_RMS deg through the water: sqrt(C), the thesis's entry cost as an RMS angle.

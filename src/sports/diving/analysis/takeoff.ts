@@ -15,11 +15,11 @@
  * rotation. Shares are each part's impulse over the sum of all parts' magnitudes, so a shin that
  * brakes counts against the feet as much as one that pushes.
  */
-import { CONTACT_FRAME_HEADER, CONTACT_SLOT, type ContactFrames } from '../sim/contactLog';
-import type { Recording } from '../sim/recording';
-import { GRAVITY } from '../sim/world';
-import { centerOfMass, centerOfMassVelocity, frameStates, statesAt } from './bodyKinematics';
-import type { Vec3 } from './vec3';
+import { CONTACT_FRAME_HEADER, CONTACT_SLOT, type ContactFrames } from '../../../sim/contactLog';
+import type { Recording } from '../../../sim/recording';
+import { GRAVITY } from '../../../sim/world';
+import { centerOfMass, centerOfMassVelocity, frameStates, statesAt } from '../../../analysis/bodyKinematics';
+import type { Vec3 } from '../../../analysis/vec3';
 
 /** s: the end of the final stance examined as the push */
 export const PUSH_WINDOW = 0.6;

@@ -5,12 +5,12 @@
  * what the search scores is exactly what is written), and one evaluation: simulate, analyse the
  * takeoff, and score against the gallery's targets (galleryTargets.ts).
  */
-import { MAX_MOTION_SECONDS, type MotionEvent } from '../motion/document';
-import type { DivingMotion } from '../sports/diving';
-import { DIVING_ACTION_BY_ID } from '../sports/diving/actions';
+import { MAX_MOTION_SECONDS, type MotionEvent } from '../../../motion/document';
+import type { DivingMotion } from '..';
+import { DIVING_ACTION_BY_ID } from '../actions';
 import { galleryTargets, type TargetResult } from './galleryTargets';
-import { simulateMotion } from './motionRun';
-import type { SearchSpace } from './search';
+import { simulateMotion } from '../../../analysis/motionRun';
+import type { SearchSpace } from '../../../analysis/search';
 
 /** s: the least gap between two events' times */
 export const MIN_GAP = 0.01;

@@ -2,11 +2,11 @@
  * A motion document simulated and analysed: what `npm run simulate` prints and what the app shows
  * at the end of a dive. The same function runs in Node and in the worker.
  */
-import { recordingHash } from '../sim/recordingHash';
-import type { Recording } from '../sim/recording';
-import type { DiveInput } from '../sports/diving/simulateDive';
-import type { DiveEvent } from '../sports/diving/simulation';
-import type { PlatformHeight } from '../sports/diving/environment';
+import { recordingHash } from '../../../sim/recordingHash';
+import type { Recording } from '../../../sim/recording';
+import type { DiveInput } from '../simulateDive';
+import type { DiveEvent } from '../simulation';
+import type { PlatformHeight } from '../environment';
 import { analyzeDive, type DiveAnalysis } from './diveAnalysis';
 import { judgeEntry, type EntryVerdict } from './entryVerdict';
 import { entrySummary } from './entryWords';
@@ -43,7 +43,7 @@ export interface MotionReport {
   entryAngle: number | null;
   /** rad^2, thesis 4.3.2 */
   entryCost: number | null;
-  /** deg RMS: the angle through the water, sqrt(entryCost) (src/analysis/entryWords.ts names them all) */
+  /** deg RMS: the angle through the water, sqrt(entryCost) (src/sports/diving/analysis/entryWords.ts names them all) */
   entryRmsAngle: number | null;
   /** deg: the largest angle from vertical through the water */
   entryMaxAngle: number | null;
@@ -52,7 +52,7 @@ export interface MotionReport {
   /** over, short or sideways: at first contact, and through the water */
   entryContactSense: DiveAnalysis['entryContactSense'];
   entrySense: DiveAnalysis['entrySense'];
-  /** one verdict from both angles (src/analysis/entryVerdict.ts) */
+  /** one verdict from both angles (src/sports/diving/analysis/entryVerdict.ts) */
   entryVerdict: EntryVerdict | null;
   /** the entry in words, e.g. "first contact 3° over; through the water 22° RMS over, at most 41°: acceptable" */
   entrySummary: string | null;
@@ -68,7 +68,7 @@ export interface MotionReport {
   trajectoryHash: string;
 }
 
-export { recordingHash } from '../sim/recordingHash';
+export { recordingHash } from '../../../sim/recordingHash';
 
 /**
  * The report of a recorded dive; wallSeconds is how long simulating it took (0 if unknown),
