@@ -437,7 +437,8 @@ export class BoardBalance implements StepHook {
 
   beforeStep(time: number): void {
     const offsets = this.pose.offsets;
-    for (const d of [...this.ankles, ...this.hips]) offsets[this.dofIndex.get(d)!] = 0;
+    for (const d of this.ankles) offsets[this.dofIndex.get(d)!] = 0;
+    for (const d of this.hips) offsets[this.dofIndex.get(d)!] = 0;
     this.releaseAttitude(time);
     const { lean: target, noseTail } = this.settings;
     if (target === null) for (const d of this.hipsFlexion) offsets[this.dofIndex.get(d)!] = 0;
@@ -449,7 +450,9 @@ export class BoardBalance implements StepHook {
       return;
     }
     if (target !== null) {
-      const kp = this.ankles.reduce((sum, a) => sum + a.gains[this.pose.phase].kp, 0);
+      // (summed from 0 in the ankles' order, as a reduce would: the same bits)
+      let kp = 0;
+      for (const a of this.ankles) kp += a.gains[this.pose.phase].kp;
       // the load's torque about the ankles' axis (5 cm behind the board's centre line), over the
       // ankles' stiffness: fed forward about the board's centre line instead, the lean settled 5 deg
       // towards the toes (the ankles' PD then carries the rest)

@@ -136,6 +136,8 @@ export class Ride {
   /** the parts touching the snow in the last step */
   readonly touching = new Set<RiderPart>();
   private readonly partOfEntry: RiderPart[] = [];
+  /** the pipe's frame from the world's (pipeFrame's inverse), made once: the run's end asks every step */
+  private readonly pipeFromWorld: Quaternion;
   /** the last action applied (null: none yet, the start pose held) */
   current: HalfpipeAction | null = null;
 
@@ -143,6 +145,7 @@ export class Ride {
     const physics = this.physics;
     (physics.world.solver as FlatGSSolver).iterations = RIDE_SOLVER_ITERATIONS;
     this.pipe = buildPipe(PIPES[pipeName]);
+    this.pipeFromWorld = pipeFrame(this.pipe.spec).conjugate();
     this.terrain = addPipe(physics, this.pipe);
     this.character = buildCharacter(SNOWBOARDER, physics.h);
     const links = this.character.links;
@@ -298,7 +301,7 @@ export class Ride {
 
   /** The board's centre in the pipe's terms: m along the fall line, across (s), up from the floor's plane. */
   boardInPipe(out = new Vec3()): Vec3 {
-    return pipeFrame(this.pipe.spec).conjugate().vmult(this.board.position, out);
+    return this.pipeFromWorld.vmult(this.board.position, out);
   }
 
   /**

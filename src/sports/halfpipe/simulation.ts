@@ -14,7 +14,7 @@
  * the take-off; and for each part other than the board its first touch at or after the touchdown
  * (`<part>Landing`, LANDING_MOMENTS), from which a crash is named.
  */
-import type { Body } from 'cannon-es';
+import { Vec3, type Body } from 'cannon-es';
 import { type Character } from '../../sim/character/build';
 import type { PoseControllerState } from '../../sim/control/pose';
 import { newRecording, STATE_STRIDE, type RecordedMoments, type Recording } from '../../sim/recording';
@@ -165,6 +165,8 @@ export class HalfpipeSimulation implements SportSimulation<HalfpipeSnapshot> {
   readonly recording: Recording;
   private readonly course: Course;
   private readonly bodies: Body[];
+  /** scratch: the board's centre in the pipe's terms, read by `finished` every step */
+  private readonly boardAt = new Vec3();
 
   constructor(
     readonly pipe: PipeName,
@@ -214,7 +216,7 @@ export class HalfpipeSimulation implements SportSimulation<HalfpipeSnapshot> {
     if (crashed !== null) return t >= crashed + CRASH_MARGIN - 1e-9;
     const down = this.moments.touchdown;
     if (down !== null && t >= down + RIDE_ON - 1e-9) return true;
-    return this.ride.boardInPipe().x > this.ride.pipe.spec.length;
+    return this.ride.boardInPipe(this.boardAt).x > this.ride.pipe.spec.length;
   }
 
   /**
