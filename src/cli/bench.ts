@@ -2,7 +2,7 @@
  * npm run bench: simulation speed, as simulated seconds per wall-clock second, of the diver with its
  * controllers and the recording: standing for 10 s, a 105B from 5 m and a 107C from 10 m; and of
  * the skier: the gallery's bL and bPP, each a whole jump from the start gate to the out-run; and of
- * the snowboarder's passive ride up a half-pipe wall (no trick exists yet); and of the playground's
+ * the snowboarder's gallery back grab from the start to its crash's end (wall and CPU time); and of the playground's
  * gallery motions (walk then fall over the block; walk, point and go limp), posed while kinematic
  * and simulated once they fall or go limp (the thesis has no figure for them). Each is
  * warmed up (V8 needs a few simulated seconds to optimise), then run several times; the median is
@@ -32,6 +32,8 @@ const RUNS = 5;
 const THESIS_DIVING = 3.7;
 const THESIS_SKIING = 1.68;
 const THESIS_SNOWBOARDING = 1.69;
+/** s simulated: the half-pipe row's warm-up */
+const HALFPIPE_WARM_UP = 10;
 
 interface Case {
   name: string;
@@ -92,8 +94,15 @@ const JUMPS = [
 ];
 const timeJump = (doc: MotionDocument) => {
   const start = performance.now();
+  const cpu = process.cpuUsage();
   const { run } = simulateMotion(doc);
-  return { simulated: run.simulation.time, wall: (performance.now() - start) / 1000 };
+  const used = process.cpuUsage(cpu);
+  return {
+    simulated: run.simulation.time,
+    wall: (performance.now() - start) / 1000,
+    /** s: user and system CPU time of the whole process (V8's compiler threads too) */
+    cpu: (used.user + used.system) / 1e6,
+  };
 };
 let jumpsSimulated = 0;
 let jumpsWall = 0;
@@ -113,13 +122,24 @@ for (const c of JUMPS) {
 // the gallery's back grab (crouch, takeoff near the lip, the grab, the landing), to its crash's end.
 {
   const doc = parseMotionJson(readFileSync('public/motions/halfpipe/back-grab-crash.json', 'utf8'));
-  timeJump(doc); // warm-up
+  // Warmed up for 10 simulated s, as the diver's first case: one back grab (3.3 s) is not enough.
+  // Measured in fresh processes, the CPU time of each successive run (simulated s per CPU s): 3.6,
+  // 5.1, 11.9, 14.3, 14.4, 16.2, 16.1: V8 is still optimising the rider's step over its first
+  // three runs, and with one warm-up the first timed run was a third of the others' speed.
+  for (let warmed = 0; warmed < HALFPIPE_WARM_UP; ) warmed += timeJump(doc).simulated;
   const runs = Array.from({ length: RUNS }, () => timeJump(doc));
   const wall = median(runs.map((r) => r.wall));
+  const cpu = median(runs.map((r) => r.cpu));
   const name = 'halfpipe: back grab from the start';
   results[name] = Number((runs[0].simulated / wall).toFixed(2));
+  results[`${name} (CPU)`] = Number((runs[0].simulated / cpu).toFixed(2));
   console.log(
     `| ${name} | ${runs[0].simulated.toFixed(3)} | ${wall.toFixed(3)} | ${(runs[0].simulated / wall).toFixed(1)} | ${THESIS_SNOWBOARDING} |`,
+  );
+  // the process's CPU time: what the machine's other programs cannot take from it (a loaded
+  // 2-core machine stretches the wall time, not this)
+  console.log(
+    `| ${name}, per CPU s | ${runs[0].simulated.toFixed(3)} | ${cpu.toFixed(3)} (CPU) | ${(runs[0].simulated / cpu).toFixed(1)} | ${THESIS_SNOWBOARDING} |`,
   );
 }
 
