@@ -18,6 +18,7 @@ import {
   Body,
   Box,
   ContactEquation,
+  Equation,
   FrictionEquation,
   Quaternion,
   Shape,
@@ -115,7 +116,7 @@ export class WorldStepper {
     this.makeContacts();
     this.addEquations();
     world.solver.solve(dt, world);
-    world.solver.removeAllEquations();
+    // (no removeAllEquations: addEquations overwrites the list in place next step, see there)
     this.integrate(dt);
   }
 
@@ -172,13 +173,21 @@ export class WorldStepper {
     for (let i = 0; i !== sources.length; i++) sources[i].addContacts(contacts, world.dt);
   }
 
-  /** Friction equations, contacts, then every constraint's equations after its update(). */
+  /**
+   * Friction equations, contacts, then every constraint's equations after its update(), each kept
+   * as Solver.addEquation keeps it (enabled, neither body a trigger), in that order. The solver's
+   * list is overwritten in place and cut to this step's length, not emptied (removeAllEquations'
+   * length = 0) and pushed again: that gave its backing store back and regrew it every step, a
+   * third of all the garbage of a half-pipe run (4.8 of 15.7 MB over the back grab's 3.3 s).
+   */
   private addEquations(): void {
     const world = this.world;
     const solver = world.solver;
+    const equations = solver.equations;
+    let n = 0;
     const frictionEquations = world.frictionEquations;
     const contacts = world.contacts;
-    for (let i = 0; i < frictionEquations.length; i++) solver.addEquation(frictionEquations[i]);
+    for (let i = 0; i < frictionEquations.length; i++) n = keep(equations, n, frictionEquations[i]);
     for (let k = 0; k !== contacts.length; k++) {
       const c = contacts[k];
       const bi = c.bi;
@@ -188,14 +197,15 @@ export class WorldStepper {
           c.restitution = bi.material.restitution * bj.material.restitution;
         }
       }
-      solver.addEquation(c);
+      n = keep(equations, n, c);
     }
     const constraints = world.constraints;
     for (let i = 0; i !== constraints.length; i++) {
       const c = constraints[i];
       c.update();
-      for (let j = 0, n = c.equations.length; j !== n; j++) solver.addEquation(c.equations[j]);
+      for (let j = 0, m = c.equations.length; j !== m; j++) n = keep(equations, n, c.equations[j]);
     }
+    if (equations.length !== n) equations.length = n;
   }
 
   /** Damping, the preStep event, integration, forces cleared, postStep, sleep. */
@@ -427,4 +437,11 @@ function reachAlong(u: Float64Array, k: number, v: Float64Array, h: Vec3): numbe
 /** The identity rotation (either sign of w): a box's faces are then the world axes exactly. */
 function isAxisAligned(q: Quaternion): boolean {
   return q.x === 0 && q.y === 0 && q.z === 0;
+}
+
+/** Solver.addEquation into list[n] (overwriting last step's entry): the list's new length. */
+function keep(list: Equation[], n: number, eq: Equation): number {
+  if (!eq.enabled || eq.bi.isTrigger || eq.bj.isTrigger) return n;
+  list[n] = eq;
+  return n + 1;
 }

@@ -11,7 +11,9 @@ import { lockCurvature, scratch, wrapAngle, type Joint } from './joint';
 
 export function updateUniversalRows(joint: Joint): void {
   const { rel, a: uWorld, b: vWorld, c: tmp, d: uxv } = scratch;
-  const [u, v] = joint.dofAxes;
+  // (indexed, not destructured: the destructuring's iterator was 2.4 MB of garbage a half-pipe run)
+  const u = joint.dofAxes[0];
+  const v = joint.dofAxes[1];
   const qp = joint.parentOrientation();
   const qc = joint.childOrientation();
   relativeRotation(qp, qc, rel);
