@@ -126,7 +126,7 @@ for (const c of JUMPS) {
   // Measured in fresh processes, the CPU time of each successive run (simulated s per CPU s): 3.6,
   // 5.1, 11.9, 14.3, 14.4, 16.2, 16.1: V8 is still optimising the rider's step over its first
   // three runs, and with one warm-up the first timed run was a third of the others' speed.
-  for (let warmed = 0; warmed < HALFPIPE_WARM_UP; ) warmed += timeJump(doc).simulated;
+  for (let warmed = 0; warmed < HALFPIPE_WARM_UP;) warmed += timeJump(doc).simulated;
   const runs = Array.from({ length: RUNS }, () => timeJump(doc));
   const wall = median(runs.map((r) => r.wall));
   const cpu = median(runs.map((r) => r.cpu));
