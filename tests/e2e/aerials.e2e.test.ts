@@ -56,7 +56,7 @@ describe('freestyle aerial skiing in a browser', () => {
   it('a straight jump pressed on the small kicker ends in a result card; its link replays it in a fresh tab', async () => {
     const { page, problems } = await openApp(browser.context, url, 1280, 800);
     await waitForView(page);
-    // the sport chooser: aerials, its kickers (small by default) and its fifteen pads (B.2 and go limp)
+    // the sport chooser: aerials, its kickers (small by default) and its sixteen pads (B.2, go limp and the tilt)
     await page.getByRole('group', { name: 'sport' }).getByRole('button', { name: 'aerials' }).click();
     await waitForStatus(page, 'ready');
     expect((await sessionState(page)).setting).toEqual({
@@ -68,7 +68,7 @@ describe('freestyle aerial skiing in a browser', () => {
       'true',
     );
     expect(await kickers.getByRole('button', { name: 'big kicker' }).count()).toBe(1);
-    expect(await page.locator('.pads .pad').count()).toBe(15);
+    expect(await page.locator('.pads .pad').count()).toBe(16);
     for (const a of AERIALS.actions) expect(await pad(page, a.label).count(), a.label).toBe(1);
     // the big kicker's start cannot begin a jump on the small kicker, and says why
     expect(await pad(page, 'start big').getAttribute('aria-disabled')).toBe('true');

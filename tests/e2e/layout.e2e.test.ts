@@ -6,7 +6,7 @@
  * or overlay (HUD, inset, camera buttons, notices, result card) overlaps another, no label is cut
  * (inside the screen and inside every box that clips it), the timeline's labels do not overlap, and
  * in presentation mode every text is 28 px or more. In the side view the standing diver is at least
- * a fifth of the view's height. No pad's word breaks across lines; on a phone, aerials' fifteen
+ * a fifth of the view's height. No pad's word breaks across lines; on a phone, aerials' sixteen
  * pads keep the view's share as diving's thirteen do.
  */
 import { afterAll, describe, expect, inject, it } from 'vitest';
@@ -220,11 +220,11 @@ describe('layouts', () => {
         expect(problems).toEqual([]);
       });
     if (!presentation)
-      it('phone portrait and landscape, live on aerials: its fifteen pads (B.2 and go limp), the view large, no label cut', async () => {
+      it('phone portrait and landscape, live on aerials: its sixteen pads (B.2, go limp and the tilt), the view large, no label cut', async () => {
         if (!app) throw new Error('the live mode was not opened');
         const { page, problems } = app;
         await page.getByRole('group', { name: 'sport' }).getByRole('button', { name: 'aerials' }).click();
-        await page.waitForFunction(() => document.querySelectorAll('.pads .pad').length === 15);
+        await page.waitForFunction(() => document.querySelectorAll('.pads .pad').length === 16);
         for (const size of group.filter((s) => s.phone)) {
           await resizeTo(page, size);
           const live = await check(page, size, 'live on aerials');

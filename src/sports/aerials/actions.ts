@@ -1,6 +1,8 @@
 /**
- * The fourteen aerial-ski actions of table B.2 as data, and the passive rag doll of thesis 3.2.2
- * ("go limp", last: every other action keeps its place and every motion its hash). Each maps a press at (x, y) in [0,1]^2 on
+ * The fourteen aerial-ski actions of table B.2 as data, the passive rag doll of thesis 3.2.2
+ * ("go limp") and the arm tilt that starts a twist in the air (not in B.2: the thesis's diving
+ * twist, B.1, "right hand to head"), each added at the end: every other action keeps its place
+ * and every motion its hash. Each maps a press at (x, y) in [0,1]^2 on
  * its button to a target pose (./pose.ts), the time to reach it, balance targets, the posture its
  * air drag is measured for and (takeoffs) the legs' effort; each states its stage, phase and what
  * x and y mean in real units.
@@ -16,6 +18,7 @@
  *   finish   -> finish
  *   limp     -> limp, aerial, landing     (go limp in the air, from a takeoff, aerial or landing stretch;
  *                                          a limp skier may take control again)
+ * (the tilt is an aerial position: it follows and is followed as the others are)
  *
  * The two starts name the kicker ("start for the big kicker"), and the motion's environment names
  * it too: a start for the other kicker than the environment's is refused, in words, by the
@@ -46,6 +49,7 @@ export const AERIALS_ACTION_IDS = [
   'landing',
   'finish',
   'go-limp',
+  'tilt',
 ] as const;
 export type AerialsActionId = (typeof AERIALS_ACTION_IDS)[number];
 
@@ -123,6 +127,16 @@ const ARM_POSITION: ActionAxis = {
   meaning: 'arm position (elevation to the side)',
   unit: 'deg',
   from: -60,
+  to: 90,
+};
+/**
+ * deg: the left arm's elevation in the side plane, the right arm's its negative (0: both out to
+ * the sides, as the layout holds them)
+ */
+const ARM_TILT: ActionAxis = {
+  meaning: 'arm tilt (+ the left arm over the head, the right down by the side)',
+  unit: 'deg',
+  from: -90,
   to: 90,
 };
 const FINISH_TIME: ActionAxis = { meaning: 'time to reach pose', unit: 's', from: 0.2, to: 1.5 };
@@ -353,6 +367,31 @@ export const AERIALS_ACTIONS: readonly AerialsAction[] = [
     // A tumbling body's mean frontal area is nearer the upright one than the crouch's.
     command: () => ({ pose: RELAXED, duration: 0, balance: none, posture: 'standing' }),
   },
+  /**
+   * The twist started in the air (the tilt twist): one arm swung up over the head and the other
+   * down, in the side plane, turn the body the other way about its chest-to-back axis while the
+   * somersault's angular momentum stays where it was, so the long axis tilts off the plane of the
+   * somersault and part of that momentum becomes twist; the twist action then brings the arms in
+   * to twist faster. The twisting takeoffs twist the waist on the kicker, where the snow takes the
+   * turn back: from the big kicker they leave with at most 4 N m s about the long axis (a third of
+   * a full twist, tests/sports/aerials/tilt.test.ts), where this tilt gives one to three.
+   */
+  aerial(
+    'tilt',
+    'tilt',
+    'one arm over the head, the other down: tilts the body to start a twist',
+    ARM_TILT,
+    (tilt) => ({
+      hip: 0,
+      knee: 0,
+      waist: 0,
+      waistTwist: 0,
+      waistSide: 0,
+      neck: 0,
+      armL: { plane: 0, elevation: tilt, elbow: 0 },
+      armR: { plane: 0, elevation: -tilt, elbow: 0 },
+    }),
+  ),
 ];
 
 export const AERIALS_ACTION_BY_ID: ReadonlyMap<string, AerialsAction> = new Map(

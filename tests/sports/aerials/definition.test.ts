@@ -1,6 +1,6 @@
 /**
  * Aerials as a sport definition (src/sports/aerials/index.ts) and its fourteen actions of table
- * B.2 with go limp last (actions.ts): the palette in the table's order with real units, the stage order of thesis
+ * B.2 with go limp and the tilt after them (actions.ts): the palette in the table's order with real units, the stage order of thesis
  * 5.4 and its words for a sequence that breaks it, the start for the other kicker refused, the
  * environment's schema with clear messages; and the engine's target poses for every action.
  */
@@ -12,7 +12,7 @@ import { AERIALS_ENGINE } from '../../../src/sports/aerials/engine';
 import { startDistance } from '../../../src/sports/aerials/site';
 
 describe('the aerials definition', () => {
-  it('has the fourteen buttons of table B.2 in its order, then go limp, each axis in real units', () => {
+  it('has the fourteen buttons of table B.2 in its order, then go limp and the tilt, each axis in real units', () => {
     expect(AERIALS_ACTIONS.map((a) => a.label)).toEqual([
       'start big',
       'start small',
@@ -29,6 +29,7 @@ describe('the aerials definition', () => {
       'landing',
       'finish',
       'go limp',
+      'tilt',
     ]);
     for (const a of AERIALS_ACTIONS)
       for (const axis of [a.x, a.y]) if (axis) expect(['m', 'deg', '%', 's', 'g']).toContain(axis.unit);

@@ -20,6 +20,8 @@ import { simulated } from '../../support/simulated';
  * 7.883 -> 7.920 s; fT's and fTT's last)
  */
 const LANDING_ERROR: Readonly<Record<string, number>> = {
+  // the search's own (a back take-off, the twist started in the air by the tilt: tilt.test.ts)
+  bFF: 7.1,
   bL: 16.3,
   bLLT: 8.2,
   bLTL: 9.5,

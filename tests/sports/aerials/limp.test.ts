@@ -15,8 +15,8 @@ import { flyLimp } from '../limpFlight';
 import { runUntil } from './skierHelpers';
 
 describe('go limp in aerials', () => {
-  it('is last in the table, and in the air only', () => {
-    expect(AERIALS_ACTION_IDS[AERIALS_ACTION_IDS.length - 1]).toBe('go-limp');
+  it('follows the table (only the tilt, added later, after it), and in the air only', () => {
+    expect(AERIALS_ACTION_IDS.slice(-2)).toEqual(['go-limp', 'tilt']);
     expect(
       sequenceProblem(['start-small', 'crouch-arms-up', 'takeoff-forward', 'go-limp', 'landing']),
     ).toBeNull();
