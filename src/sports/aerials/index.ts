@@ -50,7 +50,7 @@ export const AERIALS_GALLERY_SLOTS: readonly {
   readonly code: string;
   readonly bad: AerialsBadPart | null;
 }[] = [
-  ...['bFF', 'bL', 'bLLT', 'bLTL', 'bPP', 'bTT', 'fL', 'fPP', 'fT', 'fTT', 'fTTT'].map((code) => ({
+  ...['bFF', 'bL', 'bLLT', 'bLTL', 'bPP', 'bTT', 'fF', 'fL', 'fPP', 'fT', 'fTT', 'fTTT'].map((code) => ({
     file: `${code.toLowerCase()}.json`,
     code,
     bad: null,

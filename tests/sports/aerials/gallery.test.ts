@@ -27,6 +27,7 @@ const LANDING_ERROR: Readonly<Record<string, number>> = {
   bLTL: 9.5,
   bPP: 3.8,
   bTT: 8.8,
+  fF: 8.6,
   fL: 21.0,
   fPP: 26.3,
   fT: 5.7,
