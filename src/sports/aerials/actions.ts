@@ -372,9 +372,11 @@ export const AERIALS_ACTIONS: readonly AerialsAction[] = [
    * down, in the side plane, turn the body the other way about its chest-to-back axis while the
    * somersault's angular momentum stays where it was, so the long axis tilts off the plane of the
    * somersault and part of that momentum becomes twist; the twist action then brings the arms in
-   * to twist faster. The twisting takeoffs twist the waist on the kicker, where the snow takes the
-   * turn back: from the big kicker they leave with at most 4 N m s about the long axis (a third of
-   * a full twist, tests/sports/aerials/tilt.test.ts), where this tilt gives one to three.
+   * to twist faster. The twisting takeoffs twist the waist on the kicker, where the snow holds the
+   * skis and takes the turn back: from the big kicker they leave with at most 4.3 N m s about the
+   * long axis, 1.8 at 18 deg of twist (a full twist in each of two somersaults asks some 8;
+   * tests/sports/aerials/tilt.test.ts), where the tilt gave the gallery's bFF 787 deg of twist and
+   * its fF 394.
    */
   aerial(
     'tilt',
