@@ -142,7 +142,7 @@ describe("aerials' gallery manifest", () => {
     const jump = json.jumps[0];
     const cases: [unknown, RegExp][] = [
       [{ ...json, jumps: undefined, dives: json.jumps }, /lists no jumps/],
-      [{ ...json, jumps: [{ ...jump, kicker: 'medium' }] }, /bl\.json: no kicker/],
+      [{ ...json, jumps: [{ ...jump, kicker: 'medium' }] }, /bff\.json: no kicker/],
       [{ ...json, jumps: [{ ...jump, landed: 'yes' }] }, /no landed flag/],
       [{ ...json, jumps: [{ ...jump, airTime: '2.0' }] }, /airTime.* must be numbers or null/],
       [{ ...json, jumps: [{ ...jump, ddSource: 'guessed' }] }, /bad ddSource/],

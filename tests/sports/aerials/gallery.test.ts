@@ -15,9 +15,11 @@ import { simulated } from '../../support/simulated';
 
 /**
  * measured landing error (deg RMS, the thesis's metric) of each: bL as the search left it 32.8,
- * bPP 9.7, bTT 15.3, fTTT 7.9, fL 23.6, fT 13.2, fTT 26.1, fPP 29.6; then the last event's time (and for bL, bPP and bTT its x and y)
- * tuned by the app's optimizer (21 samples of the landing cost, in turn; fL's first landing event,
- * 7.883 -> 7.920 s; fT's and fTT's last)
+ * bPP 9.7, bTT 15.3, fTTT 7.9, fT 13.2, fTT 26.1, fPP 29.6; then the last event's time (and for bL, bPP and bTT its x and y)
+ * tuned by the app's optimizer (21 samples of the landing cost, in turn; fT's and fTT's last);
+ * fL, re-authored with its layout 8 ms later (6.1959 s: touching down 23.7 deg short where the
+ * first, 21.0 deg RMS, came 36.6 short), 14.6 from the search, then its two landing events' x, y
+ * and t tuned so (second x, y, t, x; first x, y; second x, y)
  */
 const LANDING_ERROR: Readonly<Record<string, number>> = {
   // the search's own (a back take-off, the twist started in the air by the tilt: tilt.test.ts)
@@ -28,7 +30,7 @@ const LANDING_ERROR: Readonly<Record<string, number>> = {
   bPP: 3.8,
   bTT: 8.8,
   fF: 8.6,
-  fL: 21.0,
+  fL: 10.4,
   fPP: 26.3,
   fT: 5.7,
   fTT: 5.9,
