@@ -4,8 +4,8 @@
  * entry marked, with its verdict); arrow keys move between the dives and Escape closes; a click on
  * 101B opens it through the opener and plays it from the start, the result card says 101B, the
  * trajectory is the manifest's (Node's hash), and the motion it replaced is in Recent. With aerials
- * chosen, the gallery is aerials': its three jumps in a skier's words with their pose strips, the
- * thesis's other jumps marked not authored yet, and a jump's ?demo= link opens it in a fresh page
+ * chosen, the gallery is aerials': its jumps in a skier's words with their pose strips (the
+ * thesis's twelve; any not authored would be marked so), and a jump's ?demo= link opens it in a fresh page
  * in aerials, on its kicker, to its code and the manifest's trajectory.
  */
 import { describe, expect, inject, it } from 'vitest';
@@ -21,7 +21,7 @@ import {
   outcomeWords,
   type AerialsGalleryEntry,
 } from '../../src/ui/gallery/sports/aerials';
-import { AERIALS } from '../../src/sports/aerials';
+import { AERIALS, THESIS_JUMPS } from '../../src/sports/aerials';
 import { galleryDive } from './dives';
 
 const url = inject('appUrl');
@@ -155,12 +155,13 @@ describe('the gallery in a browser', () => {
       expect(await row.getByRole('link').getAttribute('href')).toBe(`${url}?demo=${jump.demo}`);
     }
     expect(await list.locator('li[data-code="bL"] .gallery-dd').textContent()).toBe('DD 2.05');
-    // the jumps to come: listed, not broken, with nothing to open
+    // the jumps to come (none now: the thesis's twelve are all authored): listed, not broken, with nothing to open
     const pending = list.locator('li.gallery-pending');
     const unauthored = AERIALS.gallery.pending.filter(
       (code) => !aerials.entries.some((j) => j.code === code && !j.bad),
     );
-    expect(unauthored.length).toBeGreaterThan(0);
+    for (const code of THESIS_JUMPS)
+      expect(await list.locator(`li[data-code="${code}"]`).count(), code).toBeGreaterThan(0);
     expect(await pending.count()).toBe(unauthored.length);
     for (const [i, code] of unauthored.entries()) {
       expect(await pending.nth(i).getAttribute('data-code')).toBe(code);
