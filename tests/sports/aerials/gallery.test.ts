@@ -19,7 +19,10 @@ import { simulated } from '../../support/simulated';
  * tuned by the app's optimizer (21 samples of the landing cost, in turn; fT's and fTT's last);
  * fL, re-authored with its layout 8 ms later (6.1959 s: touching down 23.7 deg short where the
  * first, 21.0 deg RMS, came 36.6 short), 14.6 from the search, then its two landing events' x, y
- * and t tuned so (second x, y, t, x; first x, y; second x, y)
+ * and t tuned so (second x, y, t, x; first x, y; second x, y); fPP, re-authored with its second
+ * pike 0.18 s earlier (7.5908 s) and opened by the twist and an arched layout just before the
+ * landing (touching down 1.7 deg short, was 35.8), 16.7 from the search, then the layout's x and y
+ * and the landing's x and y tuned
  */
 const LANDING_ERROR: Readonly<Record<string, number>> = {
   // the search's own (a back take-off, the twist started in the air by the tilt: tilt.test.ts)
@@ -31,7 +34,7 @@ const LANDING_ERROR: Readonly<Record<string, number>> = {
   bTT: 8.8,
   fF: 8.6,
   fL: 10.4,
-  fPP: 26.3,
+  fPP: 11.4,
   fT: 5.7,
   fTT: 5.9,
   fTTT: 6.9,
