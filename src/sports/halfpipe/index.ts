@@ -36,7 +36,11 @@ export type HalfpipeBadPart = 'landing';
  * held it 0.03 s, a touch the recognizer no longer reads as a grab, analysis.ts GRAB_MIN_HOLD).
  * And the back 360 landed (back-360.json: the spin takeoff, actions.ts SPIN_TAKEOFF, from a crouch
  * twisted 53 deg; 398 deg about the board's normal in 1.20 s of air; npm run author-halfpipe
- * --min-spin 330, 1 landed sample in 500 of a narrow template round the latest crash).
+ * --min-spin 330, 1 landed sample in 500 of a narrow template round the latest crash). And the back
+ * 360 with grab landed (back-360-grab.json: the back 360's spin takeoff, the left hand on the heel
+ * edge held 0.25 s, pressed 0.10 s after leaving the wall and let go at the top, 0.72 s before the
+ * touchdown; 376 deg backside in 1.19 s of air: 1 landed of 3,000 random samples round the back
+ * 360's takeoff, then rounds of small changes round the best, 222 landed of 10,800 in all).
  */
 export const HALFPIPE_GALLERY_SLOTS: readonly {
   readonly file: string;
@@ -44,6 +48,7 @@ export const HALFPIPE_GALLERY_SLOTS: readonly {
   readonly bad: HalfpipeBadPart | null;
 }[] = [
   { file: 'back-360.json', code: 'back-360', bad: null },
+  { file: 'back-360-grab.json', code: 'back-360-grab', bad: null },
   { file: 'front-grab.json', code: 'front-grab', bad: null },
   { file: 'back-grab.json', code: 'back-grab', bad: null },
   { file: 'back-grab-crash.json', code: 'back-grab', bad: 'landing' },
