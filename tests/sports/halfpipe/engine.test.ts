@@ -1,13 +1,13 @@
 /**
  * The half-pipe on the seam: the gallery's back grabs are recognized as back grabs (the left hand on
  * the heel edge, held), above the lip, one landed and one a crash, upside down on its hands (thesis
- * figure 5.19), its front grab as a front grab, landed, and its back 360 as a backside 360, landed; a hand's touch shorter than the
- * minimum hold is no grab; a run
- * resimulated from its take-off's snapshot gives the same trajectory, bit for bit; the trick's
- * names from spin, direction and grab; a run that never leaves the snow is no trick. The spin is read
- * about the board's own normal (analysis.ts): the back grab's recording with its board turned once
- * about its take-off normal (horizontal, the wall's, at the lip) through the air reads 360, where
- * the vertical's reading (the first one) read none.
+ * figure 5.19), its front grab as a front grab, landed, its back 360 as a backside 360 and its back
+ * 360 with grab as one with the left hand on the heel edge, both landed; a hand's touch shorter
+ * than the minimum hold is no grab; a run resimulated from its take-off's snapshot gives the same
+ * trajectory, bit for bit; the trick's names from spin, direction and grab; a run that never leaves
+ * the snow is no trick. The spin is read about the board's own normal (analysis.ts): the back
+ * grab's recording with its board turned once about its take-off normal (horizontal, the wall's, at
+ * the lip) through the air reads 360, where the vertical's reading (the first one) read none.
  */
 import { describe, expect, it } from 'vitest';
 import { Quaternion, Vec3 } from 'cannon-es';
@@ -99,16 +99,28 @@ describe('the half-pipe engine', () => {
     expect(front.code!.startsWith('front-360')).toBe(true);
   });
 
-  it('recognizes the gallery back 360, landed: backside about the board normal, ridden away', () => {
-    // measured: -398 deg about the board's normal in 1.20 s of air, 0.96 m above the lip, landing
-    // cost 0.91 rad^2 (the board touches 2.9 m up the wall heading 23 deg from tail first)
-    for (const [file, code] of [['back-360.json', 'back-360']] as const) {
+  it('recognizes the gallery back 360 and back 360 with grab, landed: backside about the board normal, ridden away', () => {
+    // measured: the back 360 -398 deg about the board's normal in 1.20 s of air, 0.96 m above the
+    // lip, landing cost 0.91 rad^2 (the board touches 2.9 m up the wall heading 23 deg from tail
+    // first); the back 360 with grab -376 deg in 1.19 s, 0.77 m above the lip, the left hand on the
+    // heel edge 0.25 s (pressed 0.10 s after leaving, let go at the top), landing cost 0.67 rad^2,
+    // the rider up to 54 deg from the board in the second after the touchdown
+    for (const [file, code, grab] of [
+      ['back-360.json', 'back-360', null],
+      ['back-360-grab.json', 'back-360-grab', { hand: 'left', edge: 'heel' }],
+    ] as const) {
       const r = simulatedFile(`${GALLERY}/${file}`).report as HalfpipeReport;
       expect(r.code).toBe(code);
       expect(r.spinNamed).toBe(360);
       expect(r.direction).toBe('backside');
       expect(Math.abs(r.spinDegrees! + 360)).toBeLessThan(45);
       expect(r.amplitude!).toBeGreaterThan(0.5);
+      if (grab === null) expect(r.grab).toBeNull();
+      else {
+        expect(r.grab).toMatchObject(grab);
+        // held, not brushed: twice the shortest hold the recognizer reads as a grab
+        expect(r.grab!.held).toBeGreaterThanOrEqual(2 * GRAB_MIN_HOLD);
+      }
       expect(r.landed).toBe(true);
       expect(r.problemKind).toBeNull();
     }
