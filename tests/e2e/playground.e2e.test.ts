@@ -6,7 +6,8 @@
  * half-pipe: chosen, its six pads; crouch left rides at the right wall, takeoff pressed near the
  * lip, and the result card names the trick, its spin, grab, amplitude and the landing's verdict;
  * Node replays it to the same hash, and its share link opened in a fresh page gives the same trick
- * and hash.
+ * and hash; there the gallery's back 360 with grab, imported as a file, keeps its stored hash and
+ * its card names the spin, the grab and the landing.
  */
 import { describe, expect, inject, it } from 'vitest';
 import { readFileSync } from 'node:fs';
@@ -172,7 +173,38 @@ describe('the playground in a browser', () => {
       .toBe(air.trajectoryHash);
     const opened = (await sessionState(fresh.page)).report as HalfpipeReport;
     expect({ code: opened.code, name: opened.name }).toEqual({ code: air.code, name: air.name });
-    await fresh.page.close();
     lap('half-pipe share link opened in a fresh page');
+
+    // on that page, the gallery's back 360 with grab imported as a file: its stored hash, and the
+    // card names the trick, the spin, the grab and the landing
+    const grab360 = (
+      JSON.parse(readFileSync('public/motions/halfpipe/gallery.json', 'utf8')) as {
+        tricks: { file: string; trajectoryHash: string }[];
+      }
+    ).tricks.find((t) => t.file === 'back-360-grab.json')!;
+    await fresh.page
+      .getByLabel('motion file to import')
+      .setInputFiles('public/motions/halfpipe/back-360-grab.json');
+    await expect
+      .poll(() => fresh.page.evaluate(() => window.__ap!.offline().history.present.length), {
+        timeout: 30_000,
+      })
+      .toBe(4);
+    await waitForRecording(fresh.page);
+    await expect
+      .poll(() => fresh.page.evaluate(() => window.__ap!.state().report?.trajectoryHash), { timeout: 30_000 })
+      .toBe(grab360.trajectoryHash);
+    const grabCard = fresh.page.getByRole('region', { name: 'result' });
+    await grabCard.waitFor({ timeout: 30_000 });
+    expect(await grabCard.textContent()).toContain('back 360 with grab');
+    expect(await grabCard.getByTestId('halfpipe-spin').textContent()).toMatch(
+      /^3\d\d° backside \(named 360\)$/,
+    );
+    expect(await grabCard.getByTestId('halfpipe-grab').textContent()).toMatch(
+      /^left hand on the heel edge, held 0\.\d\d s$/,
+    );
+    expect(await grabCard.getByTestId('landing-verdict').getAttribute('data-landed')).toBe('true');
+    await fresh.page.close();
+    lap('half-pipe back 360 with grab imported');
   }, 180_000);
 });
