@@ -202,11 +202,6 @@ export interface BoardBalanceSettings {
   fromSnow?: boolean;
   /** take the lean the rider has at the next loaded step as the lean held (fromSnow) */
   holdLean?: boolean;
-  /**
-   * the landing's attitude sets the board for the snow where the ballistic path comes down
-   * (touchdownSnow), not ANTICIPATION s ahead: set by the spin takeoff, kept through the air
-   */
-  ballistic?: boolean;
 }
 
 /** The balance's reading of the rider: lean (rad) and its rate (rad/s), the nose-tail offset (m) and its speed (m/s). */
@@ -266,9 +261,6 @@ export class BoardBalance implements StepHook {
   private readonly aheadForce = new Vec3();
   private readonly aheadAt = new Vec3();
   private readonly aheadNormal = new Vec3();
-  private readonly landingNormal = new Vec3();
-  private readonly landingMotion = new Vec3();
-  private readonly flight = new Vec3();
   /** m/s^2: the board's centripetal acceleration along the snow's normal, as last measured */
   private centripetal = 0;
 
@@ -286,12 +278,6 @@ export class BoardBalance implements StepHook {
      * along the surface's curve
      */
     private readonly snow: (at: Vec3, velocity: Vec3, normal: Vec3, ahead?: boolean) => number,
-    /**
-     * where a point leaving `from` at `velocity` on the ballistic path meets the snow: writes the
-     * snow's outward normal there into `normal` and the velocity there into `motion`; false when it
-     * meets none within the horizon
-     */
-    private readonly touchdown: (from: Vec3, velocity: Vec3, normal: Vec3, motion: Vec3) => boolean,
     names: {
       ankles: readonly [string, string];
       hips: readonly [string, string];
@@ -425,22 +411,17 @@ export class BoardBalance implements StepHook {
    * heading 7 deg from the motion (20-25), and the rider leaning where it balances (-14 deg for
    * -11). Not adopted: the hips' flexion setting the lean in the air (its integral carried a 0.9
    * rad fold onto the snow, and the lean moved 5 deg for it).
-   * After a spin takeoff (settings.ballistic) the snow and the motion are read where the ballistic
-   * path comes down (touchdownSnow) instead: a spin's air is longer and lands farther from where it
-   * left than 0.2 s ahead, and the COM's velocity relative to the spinning board's base is not the
-   * rider's motion (the heading's known flaw, kept for the straight airs). Tried on the three
-   * gallery files authored with the 0.2 s reading, it crashed all three, so only the spin reads it.
+   * Tried and taken out (issue 11): reading the snow and the motion where the ballistic path comes
+   * down (the COM's parabola from this step) instead of ANTICIPATION s ahead and the COM's velocity
+   * relative to the board's base (the heading's known flaw): it crashed the three gallery files
+   * authored with the 0.2 s reading, and no gallery trick came to use it (the spin takeoff, the
+   * back 360 and the back 360 with grab land without it).
    */
   private attitude(time: number): void {
     const offsets = this.pose.offsets;
-    // the snow the board will come down on and the motion there (touchdownSnow), or as before the
-    // snow ANTICIPATION s ahead and the COM's velocity relative to the board's base
-    let snowNormal = this.aheadNormal;
-    let motion = this.comVel;
-    if (this.settings.ballistic && this.touchdownSnow()) {
-      snowNormal = this.landingNormal;
-      motion = this.landingMotion;
-    }
+    // the snow ANTICIPATION s ahead and the COM's velocity relative to the board's base
+    const snowNormal = this.aheadNormal;
+    const motion = this.comVel;
     // the toe axis's tilt out of the snow's plane (+ toe edge away from the snow), ahead
     const toe = this.body.quaternion.vmult(Z, this.tmp);
     const sine = Math.max(-1, Math.min(1, toe.dot(snowNormal)));
@@ -472,21 +453,6 @@ export class BoardBalance implements StepHook {
     const hold = this.airHold;
     this.attitudeDofs.forEach((d, k) => (hold.values[k] = offsets[this.dofIndex.get(d)!]));
     hold.since = null;
-  }
-
-  /**
-   * Where the board will come down (measure's state of this step): its base carried along the
-   * centre of mass's parabola (the body's attitude aside, the base keeps its offset from the COM),
-   * the snow's normal there into landingNormal and the COM's velocity there, on the snow's plane,
-   * into landingMotion. False when the path meets no snow within the horizon.
-   */
-  private touchdownSnow(): boolean {
-    // measure left comVel relative to the base's: the COM's own velocity over the snow
-    this.comVel.vadd(this.baseVel, this.flight);
-    if (!this.touchdown(this.base, this.flight, this.landingNormal, this.landingMotion)) return false;
-    const m = this.landingMotion;
-    m.addScaledVector(-m.dot(this.landingNormal), this.landingNormal, m);
-    return true;
   }
 
   /**

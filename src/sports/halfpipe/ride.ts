@@ -39,7 +39,7 @@ import type { CoulombFriction } from '../../sim/friction';
 import { atan2 } from '../../sim/detmath';
 import { setAxisRotation, type Vec3Tuple } from '../../sim/rotation';
 import type { FlatGSSolver } from '../../sim/solver';
-import { GRAVITY, PhysicsWorld } from '../../sim/world';
+import { PhysicsWorld } from '../../sim/world';
 import { buildPipe, pipeFrame, PIPES, type HalfPipe, type PipeName } from './pipe';
 import { addPipe, boardFriction, bodyFriction, type PipeInWorld } from './site';
 import { axisValue } from '../sport';
@@ -101,10 +101,6 @@ export const SNOWBOARDER_BALANCE = {
  */
 export const RIDE_SOLVER_ITERATIONS = 10;
 
-/** s: the ballistic touchdown's search step and horizon (touchdown) */
-const TOUCHDOWN_STEP = 0.01;
-const TOUCHDOWN_HORIZON = 2;
-
 /** m: the board's base is put this far above the snow, so the first step starts touching */
 const GAP = 0.0005;
 
@@ -157,9 +153,6 @@ export class Ride {
   private readonly partOfEntry: RiderPart[] = [];
   /** the pipe's frame from the world's (pipeFrame's inverse), made once: the run's end asks every step */
   private readonly pipeFromWorld: Quaternion;
-  private readonly pipeToWorld: Quaternion;
-  private readonly flightPoint = new Vec3();
-  private readonly flightLocal = new Vec3();
   /** the last action applied (null: none yet, the start pose held) */
   current: HalfpipeAction | null = null;
   /** deg: the waist twist (x) of the last crouch applied, which a takeoff reads (actions.ts SPIN_TAKEOFF) */
@@ -169,8 +162,7 @@ export class Ride {
     const physics = this.physics;
     (physics.world.solver as FlatGSSolver).iterations = RIDE_SOLVER_ITERATIONS;
     this.pipe = buildPipe(PIPES[pipeName]);
-    this.pipeToWorld = pipeFrame(this.pipe.spec);
-    this.pipeFromWorld = this.pipeToWorld.conjugate();
+    this.pipeFromWorld = pipeFrame(this.pipe.spec).conjugate();
     this.terrain = addPipe(physics, this.pipe);
     this.character = buildCharacter(SNOWBOARDER, physics.h);
     const links = this.character.links;
@@ -232,7 +224,6 @@ export class Ride {
         const v2 = localVelocity.z * localVelocity.z + localVelocity.y * localVelocity.y - vn * vn;
         return v2 * chain.pieces[chain.pieceAt(local.z)].curvature;
       },
-      (from, velocity, normal, motion) => this.touchdown(from, velocity, normal, motion),
       SNOWBOARDER_BALANCE,
     );
     this.drag = new AirDrag(
@@ -301,34 +292,6 @@ export class Ride {
     }
   }
 
-  /**
-   * Where a point leaving `from` (world, m) at `velocity` (m/s) on the ballistic path first meets
-   * the pipe's snow, searched every TOUCHDOWN_STEP s to TOUCHDOWN_HORIZON s (air drag aside: 0.45
-   * m^2 on 95 kg at 10 m/s takes 0.2 m/s^2): the snow's outward normal there into `normal`, the
-   * velocity there into `motion`. False when it meets none within the horizon (or is under the
-   * snow already).
-   */
-  touchdown(from: Vec3, velocity: Vec3, normal: Vec3, motion: Vec3): boolean {
-    const chain = this.pipe.chain;
-    const p = this.flightPoint;
-    const local = this.flightLocal;
-    for (let t = TOUCHDOWN_STEP; t <= TOUCHDOWN_HORIZON + 1e-9; t += TOUCHDOWN_STEP) {
-      p.set(
-        from.x + velocity.x * t,
-        from.y + velocity.y * t - 0.5 * GRAVITY * t * t,
-        from.z + velocity.z * t,
-      );
-      this.pipeFromWorld.vmult(p, local);
-      if (local.y > chain.heightAt(local.z)) continue;
-      if (t === TOUCHDOWN_STEP) return false;
-      const [ns, ny] = chain.normalAt(local.z);
-      this.pipeToWorld.vmult(normal.set(0, ny, ns), normal);
-      motion.set(velocity.x, velocity.y - GRAVITY * t, velocity.z);
-      return true;
-    }
-    return false;
-  }
-
   private readContacts(time: number): void {
     const contacts = this.physics.world.contacts;
     const contact = this.terrain.contact;
@@ -373,14 +336,9 @@ export class Ride {
     const t = this.physics.time;
     this.pose.setPhase(command.phase ?? action.phase, null, t);
     this.pose.moveTo(snowboarderPose(command.pose), t, command.duration);
-    // the nose-tail offset and the ballistic landing are kept unless the command sets them (a
-    // crouch's balance drops the ballistic landing: a new hit)
-    const { noseTail, ballistic } = this.balance.settings;
-    this.balance.settings = {
-      noseTail,
-      ...(ballistic && action.stage !== 'ride' ? { ballistic } : {}),
-      ...command.balance,
-    };
+    // the nose-tail offset is kept unless the command sets it
+    const { noseTail } = this.balance.settings;
+    this.balance.settings = { noseTail, ...command.balance };
     this.current = action;
   }
 

@@ -11,7 +11,6 @@ import { angularMomentum, centerOfMass } from '../../../src/sim/character/measur
 import { GRAVITY } from '../../../src/sim/world';
 import { Ride } from '../../../src/sports/halfpipe/ride';
 import { SNOWBOARDER_POSES, snowboarderPose } from '../../../src/sports/halfpipe/pose';
-import { pipeFrame, pipePoint } from '../../../src/sports/halfpipe/pipe';
 
 /** whether any part of the rider touched the snow in the last step */
 const touching = (r: Ride) => r.physics.world.contacts.some((c) => r.terrain.contact.entryOf(c) >= 0);
@@ -72,38 +71,5 @@ describe('the air off the lip, without drag', () => {
     expect(c0.y).toBeGreaterThan(0);
     expect(worstL / L0.length()).toBeLessThan(1e-9);
     expect(worstV).toBeLessThan(1e-9);
-  });
-});
-
-describe('the ballistic touchdown the spin landing reads (ride.ts touchdown)', () => {
-  it('finds where a parabola meets the snow: the floor under a drop, the transition for a throw at the wall', () => {
-    const r = new Ride(
-      'thesis',
-      { along: 5, across: 0, headingDeg: 0, speed: 2 },
-      snowboarderPose(SNOWBOARDER_POSES.riding),
-    );
-    const frame = pipeFrame(r.pipe.spec);
-    const floorNormal = frame.vmult(new Vec3(0, 1, 0));
-    const normal = new Vec3();
-    const motion = new Vec3();
-    // dropped from 2 m above the floor's centre line (the floor's normal: 2 m / cos 15 deg of fall)
-    const from = pipePoint(r.pipe.spec, 20, 0, 2);
-    expect(r.touchdown(from, new Vec3(0, 0, 0), normal, motion)).toBe(true);
-    expect(normal.vsub(floorNormal).length()).toBeLessThan(1e-12);
-    const fall = 2 / Math.cos((15 * Math.PI) / 180);
-    // within the search's 10 ms step of the speed at the true crossing, sqrt(2 g h)
-    expect(motion.x).toBe(0);
-    expect(motion.z).toBe(0);
-    expect(-motion.y).toBeGreaterThan(Math.sqrt(2 * GRAVITY * fall));
-    expect(-motion.y).toBeLessThan(Math.sqrt(2 * GRAVITY * fall) + GRAVITY * 0.01 + 1e-9);
-    // thrown from 3 m above the floor's middle at the right wall (across, + s, is world -x) at 6 m/s:
-    // it comes down on the right transition, whose normal leans back towards the centre line
-    expect(r.touchdown(pipePoint(r.pipe.spec, 20, 0, 3), new Vec3(-6, 0, 0), normal, motion)).toBe(true);
-    const local = frame.conjugate().vmult(normal);
-    expect(local.z).toBeLessThan(-0.2);
-    expect(local.y).toBeGreaterThan(0.5);
-    // already under the snow, or thrown clear of the pipe for longer than the horizon: none
-    expect(r.touchdown(pipePoint(r.pipe.spec, 20, 0, -0.5), new Vec3(0, 0, 0), normal, motion)).toBe(false);
-    expect(r.touchdown(from, new Vec3(0, 40, 0), normal, motion)).toBe(false);
   });
 });
