@@ -1,21 +1,27 @@
 /**
- * npm run author-halfpipe -- TEMPLATE CODE [--samples 100] [--seed 1] [--pipe thesis] [--min-hold S] [--min-spin D] [--out FILE]:
- * authors a half-pipe trick by random search. A template is a run's events with each searched
- * number written $name{lo,hi}, as author-jump's (src/cli/halfpipeTemplates/<name>.template). Each
- * sample runs through the half-pipe engine from the start and is ranked: landed as CODE first (least
- * landing cost), then read as CODE and off the board (the least lean from the board), then read as
- * CODE and crashed (the latest crash after the touchdown), then the rest; with --min-hold a landed
- * sample whose grab is held less than S s ranks after every landed one that holds it that long
- * (the longer the hold, the better), and with --min-spin a landed sample that turned less than D deg
- * in the air (the recognizer names a spin by the nearest 180, so a 272 deg air landed is a 360)
- * ranks after every landed one that turned that far. Measured (issue 11): the
- * straight air lands taken off at 0.80 s; grabs near it (200 samples) came down 0.1-0.9 s from a
- * crash, the board 60-90 deg off the motion. The best is written as a version-3 half-pipe document
- * to --out (default /tmp/author-halfpipe-CODE-seed<seed>.json); a line a sample goes to stdout.
+ * npm run author-halfpipe -- TEMPLATE CODE [--samples 100] [--seed 1] [--pipe thesis] [--min-hold S] [--min-spin D]
+ * [--rounds R] [--keep 8] [--spread 0.05] [--out FILE]: authors a half-pipe trick by search. A
+ * template is a run's events with each searched number written $name{lo,hi}, as author-jump's
+ * (src/cli/halfpipeTemplates/<name>.template). Each sample runs through the half-pipe engine from
+ * the start and is ranked: landed as CODE first (least landing cost), then read as CODE and off the
+ * board (the least lean from the board), then read as CODE and crashed (the latest crash after the
+ * touchdown), then the rest; with --min-hold a landed sample whose grab is held less than S s ranks
+ * after every landed one that holds it that long (the longer the hold, the better), and with
+ * --min-spin a landed sample that turned less than D deg in the air (the recognizer names a spin by
+ * the nearest 180, so a 272 deg air landed is a 360) ranks after every landed one that turned that
+ * far. With --rounds, R rounds of --samples more follow the random ones, each sample one of the
+ * --keep best so far with each of its numbers moved, at even odds, by up to --spread of its range
+ * either way (kept within [0, 1] where the range is): the landings are narrow, and the rounds find
+ * them near the best misses. Measured (issue 11): the straight air lands taken off at 0.80 s; grabs
+ * near it (200 samples) came down 0.1-0.9 s from a crash, the board 60-90 deg off the motion; the
+ * back 360 with grab, 0 landed of 10,573 random samples, and of 3,000 random then 7,800 in rounds
+ * round the best (a search of the same kind), 222 landed. The best is written as a version-3
+ * half-pipe document to --out (default /tmp/author-halfpipe-CODE-seed<seed>.json); a line a sample
+ * goes to stdout.
  */
 import { readFileSync, writeFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
-import { sampleTemplate, seededRandom } from './templateSearch';
+import { round, seededRandom } from './templateSearch';
 import { HALFPIPE_ENGINE, type HalfpipeReport } from '../sports/halfpipe/engine';
 import type { EngineEvent } from '../sports/engine';
 import { HALFPIPE_PIPES, type HalfpipePipe } from '../sports/halfpipe';
@@ -29,13 +35,16 @@ const { values, positionals } = parseArgs({
     out: { type: 'string' },
     'min-hold': { type: 'string', default: '0' },
     'min-spin': { type: 'string', default: '0' },
+    rounds: { type: 'string', default: '0' },
+    keep: { type: 'string', default: '8' },
+    spread: { type: 'string', default: '0.05' },
   },
 });
 const [templateFile, target] = positionals;
 const pipe = values.pipe as HalfpipePipe;
 if (!templateFile || !target || !HALFPIPE_PIPES.includes(pipe)) {
   process.stderr.write(
-    'usage: npm run author-halfpipe -- TEMPLATE CODE [--samples N] [--seed S] [--pipe thesis|fis22] [--min-hold S] [--min-spin D] [--out FILE]\n',
+    'usage: npm run author-halfpipe -- TEMPLATE CODE [--samples N] [--seed S] [--pipe thesis|fis22] [--min-hold S] [--min-spin D] [--rounds R] [--keep N] [--spread F] [--out FILE]\n',
   );
   process.exit(2);
 }
@@ -69,27 +78,60 @@ function rank(r: HalfpipeReport): { score: number; words: string } {
   return { score: 30, words: r.problem ?? 'not landed' };
 }
 
+/** the template's searched numbers, in order: each $name{lo,hi} */
+const RANGE = /\$(\w+)\{([-\d.]+),([-\d.]+)\}/g;
+const ranges = [...template.matchAll(RANGE)].map((m) => ({ lo: Number(m[2]), hi: Number(m[3]) }));
+/** the template's text with its searched numbers set to `numbers` */
+const filled = (numbers: readonly number[]): string => {
+  let i = 0;
+  return template.replace(RANGE, () => String(numbers[i++]));
+};
+/** a random sample of the template's ranges (the same draws as sampleTemplate's, in order) */
+const drawn = (): number[] => ranges.map(({ lo, hi }) => round(lo + (hi - lo) * random()));
+/** `base` with each number moved, at even odds, by up to `spread` of its range either way */
+const spread = Number(values.spread);
+const moved = (base: readonly number[]): number[] =>
+  base.map((v, i) => {
+    if (random() < 0.5) return v;
+    const { lo, hi } = ranges[i];
+    const next = v + (random() - 0.5) * 2 * spread * (hi - lo);
+    // a pad's x or y stays on its pad
+    return round(lo >= 0 && hi <= 1 ? Math.min(1, Math.max(0, next)) : next);
+  });
+
 const environment = { pipe };
-let best: { score: number; events: EngineEvent[]; report: HalfpipeReport } | null = null;
+type Ranked = { score: number; numbers: number[]; events: EngineEvent[]; report: HalfpipeReport };
+/** the best samples so far, best first */
+const kept: Ranked[] = [];
+const keep = Math.max(1, Number(values.keep));
 const samples = Number(values.samples);
-for (let k = 0; k < samples; k++) {
-  const text = sampleTemplate(template, random);
-  const events: EngineEvent[] = JSON.parse(text);
+const rounds = Number(values.rounds);
+const total = samples * (1 + rounds);
+for (let k = 0; k < total; k++) {
+  const stage = Math.floor(k / samples);
+  const numbers = stage === 0 || kept.length === 0 ? drawn() : moved(kept[k % kept.length].numbers);
+  const events: EngineEvent[] = JSON.parse(filled(numbers));
   const run = HALFPIPE_ENGINE.simulate(environment, events);
   const report = HALFPIPE_ENGINE.report(run.simulation.recording, environment, 1, 0) as HalfpipeReport;
   const { score, words } = rank(report);
+  const where = stage === 0 ? '' : ` (round ${stage})`;
   process.stdout.write(
-    `${k + 1}/${samples} ${report.code ?? 'no air'}: ${words} ${JSON.stringify(events)}\n`,
+    `${k + 1}/${total}${where} ${report.code ?? 'no air'}: ${words} ${JSON.stringify(events)}\n`,
   );
-  if (best === null || score < best.score) best = { score, events, report };
+  // a sample the same as one kept is not kept twice
+  if (kept.some((r) => r.numbers.every((v, i) => v === numbers[i]))) continue;
+  kept.push({ score, numbers, events, report });
+  kept.sort((a, b) => a.score - b.score);
+  kept.length = Math.min(kept.length, keep);
 }
+const best = kept[0];
 const out = values.out ?? `/tmp/author-halfpipe-${target}-seed${values.seed}.json`;
-const r = best!.report;
+const r = best.report;
 const doc = {
   version: 3,
   sport: 'halfpipe',
   environment,
-  events: best!.events,
+  events: best.events,
   meta: { title: `${r.name}, ${pipe} pipe (authored by search: ${rank(r).words})` },
 };
 writeFileSync(out, JSON.stringify(doc, null, 1) + '\n');
