@@ -117,7 +117,11 @@
  *   heading reads comVel, which measure leaves as the COM's velocity relative to the board's base,
  *   not the rider's motion over the snow. Read from the motion itself, projected on the snow
  *   ahead, the nine take-off times 0.76-0.84 s all crashed, the landed one too: the board still
- *   came down 85 deg off the motion, the reach saturated. Not changed; nor did the hips' rotation
+ *   came down 85 deg off the motion, the reach saturated. Measured again with the gallery's five
+ *   files (issue 11; the COM's own velocity, on the snow's plane ahead): all four landed ones
+ *   crashed (the back 360 and the back 360 with grab a hand down 0.15 and 0.20 s after the board,
+ *   the front grab the seat 0.40 s, the back grab a leg 0.37 s), as did landing.test.ts's straight
+ *   air at 0.80 s. Not changed; nor did the hips' rotation
  *   added to the heading's reach, or the hips' rotation stiffened in the takeoff (1000-4000 N
  *   m/rad: still 3.6-6.3 N m s about the long axis off the lip), land any of them.)
  */
