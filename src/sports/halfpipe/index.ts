@@ -2,7 +2,7 @@
  * Half-pipe snowboarding as a sport of the seam (src/sports/sport.ts), thesis 5.5: the thesis's
  * pipe (15 deg) and the FIS 22 ft pipe (18 deg) as its environments, the six actions of table B.3
  * in palette order with the stage rule derived in ./actions.ts, the snowboarder's landmark links,
- * the HUD's words, the cameras and the gallery (the thesis's four tricks, those landed so far).
+ * the HUD's words, the cameras and the gallery (the thesis's four tricks, each landed, and a crash).
  * Data and pure rules only (no cannon-es): the physics is ./engine.ts.
  */
 import * as v from 'valibot';
