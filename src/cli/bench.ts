@@ -5,7 +5,7 @@
  * the snowboarder's gallery back grab from the start to its crash's end; and of the playground's
  * gallery motions (walk then fall over the block; walk, point and go limp), posed while kinematic
  * and simulated once they fall or go limp (the thesis has no figure for them). Each is
- * warmed up (V8 needs a few simulated seconds to optimise), then run several times; the median is
+ * warmed up (run again until WARM_UP simulated s: V8 optimises for tens of simulated seconds), then run several times; the median is
  * printed beside the thesis's figure (ODE on a 2004 Pentium 4), per wall s and per CPU s of the
  * process (the median run's). Then the wall time of a 21-sample
  * timing optimization of a 5 m dive's last event (101A and 105B) and of bL's landing, on one thread
@@ -47,8 +47,18 @@ const RUNS = 5;
 const THESIS_DIVING = 3.7;
 const THESIS_SKIING = 1.68;
 const THESIS_SNOWBOARDING = 1.69;
-/** s simulated: the half-pipe row's warm-up */
-const HALFPIPE_WARM_UP = 10;
+/**
+ * s simulated: each case is run until this much is simulated before it is timed. Measured in fresh
+ * processes, each successive run's simulated s per CPU s (session 16, the idle machine): the back
+ * grab 4.3 5.2 12.0 11.4 11.2 17.5 20.7 20.4 20.6 17.9 17.7 15.5 18.6 17.5 20.9 20.2 19.7 19.8 20.3
+ * ... (about 20 from its 15th run, 50 s simulated; and 4.6 5.6 13.6 17.6 13.3 16.3 20.8 ... in a
+ * second process), bL 7.8 11.3 17.9 19.5 21.4 20.9 20.3 21.9 (from its 5th, 42 s), 107C 5.4 6.9
+ * 15.9 15.0 16.5 18.4 22.4 19.3 21.5 (from its 7th, 26 s): V8 is still optimising (and re-optimising
+ * after deoptimisations) over the first tens of simulated seconds. Warmed up by one run (10 s for
+ * the back grab), the rows timed that ramp: the back grab's timed runs were its 4th to 8th, and its
+ * row read 17.9 where its runs from the 15th on read 18.1-21.8.
+ */
+const WARM_UP = 50;
 
 /** what a section adds to the last line's JSON object */
 type Fields = Record<string, number | boolean>;
@@ -96,21 +106,21 @@ const timeDive = (c: Case) =>
 const timeMotion = (doc: MotionDocument) => timed(() => simulateMotion(doc).run.simulation.time);
 
 /**
- * Each case warmed up (`warmUp` runs it until V8 has optimised it), then run RUNS times: a row of
- * the median run's wall and CPU time each; the sums of the medians over the cases.
+ * Each case warmed up (run until WARM_UP s are simulated, so that V8 has optimised it), then run
+ * RUNS times: a row of the median run's wall and CPU time each; the sums of the medians over the
+ * cases.
  */
 function rows<T>(
   cases: { name: string; input: T }[],
   time: (input: T) => Timed,
   thesis: number | string,
-  warmUp: (input: T) => void = (input) => void time(input),
 ): { results: Fields; simulated: number; wall: number; cpu: number } {
   const results: Fields = {};
   let simulated = 0;
   let wall = 0;
   let cpu = 0;
   for (const c of cases) {
-    warmUp(c.input);
+    for (let warmed = 0; warmed < WARM_UP;) warmed += time(c.input).simulated;
     const runs = Array.from({ length: RUNS }, () => time(c.input));
     const w = median(runs.map((r) => r.wall));
     const u = median(runs.map((r) => r.cpu));
@@ -171,13 +181,6 @@ function halfpipe(): Fields {
     [{ name, input: parseMotionJson(readFileSync('public/motions/halfpipe/back-grab-crash.json', 'utf8')) }],
     timeMotion,
     THESIS_SNOWBOARDING,
-    // Warmed up for 10 simulated s, as the diver's first case: one back grab (3.3 s) is not enough.
-    // Measured in fresh processes, the CPU time of each successive run (simulated s per CPU s): 3.6,
-    // 5.1, 11.9, 14.3, 14.4, 16.2, 16.1: V8 is still optimising the rider's step over its first
-    // three runs, and with one warm-up the first timed run was a third of the others' speed.
-    (doc) => {
-      for (let warmed = 0; warmed < HALFPIPE_WARM_UP;) warmed += timeMotion(doc).simulated;
-    },
   );
   // the process's CPU time: what the machine's other programs cannot take from it (a loaded
   // 2-core machine stretches the wall time, and the CPU time less so: a core shared with another
