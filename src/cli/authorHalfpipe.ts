@@ -21,7 +21,7 @@
  */
 import { readFileSync, writeFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
-import { round, seededRandom } from './templateSearch';
+import { fillTemplate, round, seededRandom, templateRanges } from './templateSearch';
 import { HALFPIPE_ENGINE, type HalfpipeReport } from '../sports/halfpipe/engine';
 import type { EngineEvent } from '../sports/engine';
 import { HALFPIPE_PIPES, type HalfpipePipe } from '../sports/halfpipe';
@@ -78,14 +78,7 @@ function rank(r: HalfpipeReport): { score: number; words: string } {
   return { score: 30, words: r.problem ?? 'not landed' };
 }
 
-/** the template's searched numbers, in order: each $name{lo,hi} */
-const RANGE = /\$(\w+)\{([-\d.]+),([-\d.]+)\}/g;
-const ranges = [...template.matchAll(RANGE)].map((m) => ({ lo: Number(m[2]), hi: Number(m[3]) }));
-/** the template's text with its searched numbers set to `numbers` */
-const filled = (numbers: readonly number[]): string => {
-  let i = 0;
-  return template.replace(RANGE, () => String(numbers[i++]));
-};
+const ranges = templateRanges(template);
 /** a random sample of the template's ranges (the same draws as sampleTemplate's, in order) */
 const drawn = (): number[] => ranges.map(({ lo, hi }) => round(lo + (hi - lo) * random()));
 /** `base` with each number moved, at even odds, by up to `spread` of its range either way */
@@ -110,7 +103,7 @@ const total = samples * (1 + rounds);
 for (let k = 0; k < total; k++) {
   const stage = Math.floor(k / samples);
   const numbers = stage === 0 || kept.length === 0 ? drawn() : moved(kept[k % kept.length].numbers);
-  const events: EngineEvent[] = JSON.parse(filled(numbers));
+  const events: EngineEvent[] = JSON.parse(fillTemplate(template, numbers));
   const run = HALFPIPE_ENGINE.simulate(environment, events);
   const report = HALFPIPE_ENGINE.report(run.simulation.recording, environment, 1, 0) as HalfpipeReport;
   const { score, words } = rank(report);

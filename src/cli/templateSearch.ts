@@ -14,8 +14,19 @@ export function seededRandom(seed: number): () => number {
 /** A value as the templates write it: 4 decimals. */
 export const round = (v: number): number => Number(v.toFixed(4));
 
+/** A template's searched numbers' ranges, in order: each $name{lo,hi}. */
+export const templateRanges = (template: string): { lo: number; hi: number }[] =>
+  [...template.matchAll(RANGE)].map((m) => ({ lo: Number(m[2]), hi: Number(m[3]) }));
+
+/** The template's text with its searched numbers set to `numbers`, in order. */
+export function fillTemplate(template: string, numbers: readonly number[]): string {
+  let i = 0;
+  return template.replace(RANGE, () => String(numbers[i++]));
+}
+
 /** The template's text with each $name{lo,hi} replaced by a value drawn between lo and hi. */
 export const sampleTemplate = (template: string, random: () => number): string =>
-  template.replace(RANGE, (_m, _name, lo: string, hi: string) =>
-    String(round(Number(lo) + (Number(hi) - Number(lo)) * random())),
+  fillTemplate(
+    template,
+    templateRanges(template).map(({ lo, hi }) => round(lo + (hi - lo) * random())),
   );
