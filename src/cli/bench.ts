@@ -4,10 +4,10 @@
  * the skier: the gallery's bL and bPP, each a whole jump from the start gate to the out-run; and of
  * the snowboarder's gallery back grab from the start to its crash's end; and of the playground's
  * gallery motions (walk then fall over the block; walk, point and go limp), posed while kinematic
- * and simulated once they fall or go limp (the thesis has no figure for them). Each is
- * warmed up (run again until WARM_UP simulated s: V8 optimises for tens of simulated seconds), then run several times; the median is
- * printed beside the thesis's figure (ODE on a 2004 Pentium 4), per wall s and per CPU s of the
- * process (the median run's). Then the wall time of a 21-sample
+ * and simulated once they fall or go limp (the thesis has no figure for them). Each is warmed up
+ * (run again until WARM_UP simulated s: V8 optimises for tens of simulated seconds), then run
+ * several times; the median is printed beside the thesis's figure (ODE on a 2004 Pentium 4), per
+ * wall s and per CPU s of the process (the median run's). Then the wall time of a 21-sample
  * timing optimization of a 5 m dive's last event (101A and 105B) and of bL's landing, on one thread
  * and on the pool of worker threads the app would run on this machine (poolSizeFor), each from the
  * head start the app's simulation worker hands its pool (src/analysis/headStart.ts: the state at
