@@ -21,7 +21,7 @@
  */
 import { readFileSync, writeFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
-import { fillTemplate, round, seededRandom, templateRanges } from './templateSearch';
+import { drawRanges, fillTemplate, round, seededRandom, templateRanges } from './templateSearch';
 import { HALFPIPE_ENGINE, type HalfpipeReport } from '../sports/halfpipe/engine';
 import type { EngineEvent } from '../sports/engine';
 import { HALFPIPE_PIPES, type HalfpipePipe } from '../sports/halfpipe';
@@ -79,8 +79,6 @@ function rank(r: HalfpipeReport): { score: number; words: string } {
 }
 
 const ranges = templateRanges(template);
-/** a random sample of the template's ranges (the same draws as sampleTemplate's, in order) */
-const drawn = (): number[] => ranges.map(({ lo, hi }) => round(lo + (hi - lo) * random()));
 /** `base` with each number moved, at even odds, by up to `spread` of its range either way */
 const spread = Number(values.spread);
 const moved = (base: readonly number[]): number[] =>
@@ -102,7 +100,8 @@ const rounds = Number(values.rounds);
 const total = samples * (1 + rounds);
 for (let k = 0; k < total; k++) {
   const stage = Math.floor(k / samples);
-  const numbers = stage === 0 || kept.length === 0 ? drawn() : moved(kept[k % kept.length].numbers);
+  const numbers =
+    stage === 0 || kept.length === 0 ? drawRanges(ranges, random) : moved(kept[k % kept.length].numbers);
   const events: EngineEvent[] = JSON.parse(fillTemplate(template, numbers));
   const run = HALFPIPE_ENGINE.simulate(environment, events);
   const report = HALFPIPE_ENGINE.report(run.simulation.recording, environment, 1, 0) as HalfpipeReport;

@@ -24,9 +24,10 @@ export function fillTemplate(template: string, numbers: readonly number[]): stri
   return template.replace(RANGE, () => String(numbers[i++]));
 }
 
+/** A value drawn between lo and hi of each range, in order (one draw of `random` each). */
+export const drawRanges = (ranges: readonly { lo: number; hi: number }[], random: () => number): number[] =>
+  ranges.map(({ lo, hi }) => round(lo + (hi - lo) * random()));
+
 /** The template's text with each $name{lo,hi} replaced by a value drawn between lo and hi. */
 export const sampleTemplate = (template: string, random: () => number): string =>
-  fillTemplate(
-    template,
-    templateRanges(template).map(({ lo, hi }) => round(lo + (hi - lo) * random())),
-  );
+  fillTemplate(template, drawRanges(templateRanges(template), random));
