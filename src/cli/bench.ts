@@ -21,8 +21,13 @@
  * a page opened on a link to that sport simulates it: V8 specialises the code the sports share (the
  * solver, the joints, the world's step) to the bodies it has seen, and in one process the sport
  * measured last ran on code shaped by the others' (measured, session 15: the back grab 18.3-20.2
- * simulated s per CPU s alone, 17.1-17.9 after the diver's and the skier's rows). `--section NAME`
- * runs one of them in this process.
+ * simulated s per CPU s alone, 17.1-17.9 after the diver's and the skier's rows). And each sport
+ * runs in PROCESSES fresh processes, its rows the median of all their runs beside each process's
+ * own: a process settles on one speed and keeps it, and the same code's processes settle on two
+ * (session 17, the half-pipe section alone, one after another on the idle machine: 31.2 21.5 30.6
+ * 31.5 23.3 31.3; and later 19.7 21.5 29.8 30.2 30.6 19.8 20.0 20.0 20.8 31.1 30.8 21.3), so one
+ * process's row was a draw of one of the two. `--only NAME` runs one sport (or `optimize`),
+ * `--processes N` sets how many processes; `--section NAME` is the child's own run.
  */
 import { settingOf } from '../sports';
 import { readFileSync } from 'node:fs';
@@ -43,6 +48,8 @@ import { virtualPoolRun } from '../worker/optimizerVirtual';
 import { availableParallelism, loadavg } from 'node:os';
 
 const RUNS = 5;
+/** fresh processes each sport's cases run in (see the file comment) */
+const PROCESSES = 3;
 /** simulated s per wall s, thesis 5.1 */
 const THESIS_DIVING = 3.7;
 const THESIS_SKIING = 1.68;
@@ -78,9 +85,16 @@ const playground = (file: string) =>
 const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 const fixed = (x: number, digits = 2) => Number(x.toFixed(digits));
 
-const row = (name: string, simulated: number, wall: number, cpu: number, thesis: number | string) =>
+const row = (
+  name: string,
+  simulated: number,
+  wall: number,
+  cpu: number,
+  thesis: number | string,
+  perProcess: number[],
+) =>
   console.log(
-    `| ${name} | ${simulated.toFixed(3)} | ${wall.toFixed(3)} | ${(simulated / wall).toFixed(1)} | ${cpu.toFixed(3)} | ${(simulated / cpu).toFixed(1)} | ${thesis} |`,
+    `| ${name} | ${simulated.toFixed(3)} | ${wall.toFixed(3)} | ${(simulated / wall).toFixed(1)} | ${perProcess.map((x) => x.toFixed(1)).join(' ')} | ${cpu.toFixed(3)} | ${(simulated / cpu).toFixed(1)} | ${thesis} |`,
   );
 
 interface Timed {
@@ -105,36 +119,21 @@ const timeDive = (c: Case) =>
 /** a whole motion through its sport's engine, as the app simulates a document */
 const timeMotion = (doc: MotionDocument) => timed(() => simulateMotion(doc).run.simulation.time);
 
-/**
- * Each case warmed up (run until WARM_UP s are simulated, so that V8 has optimised it), then run
- * RUNS times: a row of the median run's wall and CPU time each; the sums of the medians over the
- * cases.
- */
-function rows<T>(
-  cases: { name: string; input: T }[],
-  time: (input: T) => Timed,
-  thesis: number | string,
-): { results: Fields; simulated: number; wall: number; cpu: number } {
-  const results: Fields = {};
-  let simulated = 0;
-  let wall = 0;
-  let cpu = 0;
-  for (const c of cases) {
-    for (let warmed = 0; warmed < WARM_UP;) warmed += time(c.input).simulated;
-    const runs = Array.from({ length: RUNS }, () => time(c.input));
-    const w = median(runs.map((r) => r.wall));
-    const u = median(runs.map((r) => r.cpu));
-    simulated += runs[0].simulated;
-    wall += w;
-    cpu += u;
-    results[c.name] = fixed(runs[0].simulated / w);
-    row(c.name, runs[0].simulated, w, u, thesis);
-  }
-  return { results, simulated, wall, cpu };
+/** one case's timed runs in one process */
+interface CaseRuns {
+  name: string;
+  thesis: number | string;
+  runs: Timed[];
+}
+
+/** A case warmed up (run until WARM_UP s are simulated, so that V8 has optimised it), then run RUNS times. */
+function timedRuns<T>(name: string, input: T, time: (input: T) => Timed, thesis: number | string): CaseRuns {
+  for (let warmed = 0; warmed < WARM_UP;) warmed += time(input).simulated;
+  return { name, thesis, runs: Array.from({ length: RUNS }, () => time(input)) };
 }
 
 /** The diver with its controllers and the recording: standing for 10 s, a 105B from 5 m, a 107C from 10 m. */
-function diving(): Fields {
+function diving(): CaseRuns[] {
   const cases: Case[] = [
     {
       name: 'standing 10 s',
@@ -150,67 +149,61 @@ function diving(): Fields {
     { name: '105B from 5 m', doc: motion('105b.json') },
     { name: '107C from 10 m', doc: motion('107c.json') },
   ];
-  const r = rows(
-    cases.map((c) => ({ name: c.name, input: c })),
-    timeDive,
-    THESIS_DIVING,
-  );
-  return { diving: fixed(r.simulated / r.wall), 'diving (CPU)': fixed(r.simulated / r.cpu), ...r.results };
+  return cases.map((c) => timedRuns(c.name, c, timeDive, THESIS_DIVING));
 }
 
 /** The skier: whole jumps from the start gate to the out-run through the aerials engine. */
-function aerials(): Fields {
-  const r = rows(
-    [
-      { name: 'bL, small kicker', input: jump('bl.json') },
-      { name: 'bPP, big kicker', input: jump('bpp.json') },
-    ],
-    timeMotion,
-    THESIS_SKIING,
-  );
-  return { aerials: fixed(r.simulated / r.wall), 'aerials (CPU)': fixed(r.simulated / r.cpu), ...r.results };
-}
+const aerials = (): CaseRuns[] => [
+  timedRuns('bL, small kicker', jump('bl.json'), timeMotion, THESIS_SKIING),
+  timedRuns('bPP, big kicker', jump('bpp.json'), timeMotion, THESIS_SKIING),
+];
 
 /**
  * The snowboarder: one trick from the start through its engine: the gallery's back grab (crouch,
  * takeoff near the lip, the grab, the landing), to its crash's end.
  */
-function halfpipe(): Fields {
-  const name = 'halfpipe: back grab from the start';
-  const r = rows(
-    [{ name, input: parseMotionJson(readFileSync('public/motions/halfpipe/back-grab-crash.json', 'utf8')) }],
+const halfpipe = (): CaseRuns[] => [
+  timedRuns(
+    'halfpipe: back grab from the start',
+    parseMotionJson(readFileSync('public/motions/halfpipe/back-grab-crash.json', 'utf8')),
     timeMotion,
     THESIS_SNOWBOARDING,
-  );
-  // the process's CPU time: what the machine's other programs cannot take from it (a loaded
-  // 2-core machine stretches the wall time, and the CPU time less so: a core shared with another
-  // program's thread runs slower, so it too is only as quiet as the machine)
-  return {
-    'halfpipe (CPU)': fixed(r.simulated / r.cpu),
-    ...r.results,
-    [`${name} (CPU)`]: fixed(r.simulated / r.cpu),
-  };
-}
+  ),
+];
 
 /**
  * The playground: whole gallery motions through its engine. The walk is posed (no physics) until
  * the fall or the rag doll, which is simulated to the end: at rest for 1.5 s, or 5 s after the last
  * press.
  */
-function playgroundRows(): Fields {
-  const r = rows(
-    [
-      { name: 'playground: walk, fall over the block', input: playground('walk-fall-block.json') },
-      { name: 'playground: walk, point, go limp', input: playground('walk-point-limp.json') },
-    ],
-    timeMotion,
-    'none',
-  );
-  return {
-    playground: fixed(r.simulated / r.wall),
-    'playground (CPU)': fixed(r.simulated / r.cpu),
-    ...r.results,
-  };
+const playgroundRows = (): CaseRuns[] => [
+  timedRuns('playground: walk, fall over the block', playground('walk-fall-block.json'), timeMotion, 'none'),
+  timedRuns('playground: walk, point, go limp', playground('walk-point-limp.json'), timeMotion, 'none'),
+];
+
+/**
+ * A sport's rows from its cases' runs in PROCESSES processes: each row the median of all of them
+ * (wall and CPU apart), beside each process's own median; and the sport's fields: its cases'
+ * simulated s over the sum of their median times, and each case's rate.
+ */
+function report(sport: string, byProcess: CaseRuns[][]): Fields {
+  const fields: Fields = {};
+  let simulated = 0;
+  let wall = 0;
+  let cpu = 0;
+  byProcess[0].forEach((c, k) => {
+    const runs = byProcess.flatMap((cases) => cases[k].runs);
+    const w = median(runs.map((r) => r.wall));
+    const u = median(runs.map((r) => r.cpu));
+    const s = runs[0].simulated;
+    const perProcess = byProcess.map((cases) => s / median(cases[k].runs.map((r) => r.wall)));
+    simulated += s;
+    wall += w;
+    cpu += u;
+    fields[c.name] = fixed(s / w);
+    row(c.name, s, w, u, c.thesis, perProcess);
+  });
+  return { [sport]: fixed(simulated / wall), [`${sport} (CPU)`]: fixed(simulated / cpu), ...fields };
 }
 
 /**
@@ -334,38 +327,55 @@ async function optimizations(): Promise<Fields> {
   };
 }
 
-const SECTIONS: Record<string, () => Fields | Promise<Fields>> = {
+/** each sport's cases, run in a process of its own (PROCESSES times) */
+const SPORTS: Record<string, () => CaseRuns[]> = {
   diving,
   aerials,
   halfpipe,
   playground: playgroundRows,
-  optimize: optimizations,
 };
+const OPTIMIZE = 'optimize';
 
-const { values } = parseArgs({ options: { section: { type: 'string' } } });
+const { values } = parseArgs({
+  options: { section: { type: 'string' }, only: { type: 'string' }, processes: { type: 'string' } },
+});
+
+/** this script again in a fresh process, with the loader it was started with (tsx): its last line's JSON */
+function inChild(section: string): unknown {
+  const child = spawnSync(process.execPath, [...process.execArgv, process.argv[1], '--section', section], {
+    encoding: 'utf8',
+    stdio: ['ignore', 'pipe', 'inherit'],
+    maxBuffer: 1 << 24,
+  });
+  if (child.status !== 0) throw new Error(`bench section ${section} failed (exit ${child.status})`);
+  const lines = child.stdout.trimEnd().split('\n');
+  const last = lines.pop() ?? '{}';
+  if (lines.length > 0) console.log(lines.join('\n'));
+  return JSON.parse(last);
+}
+
 if (values.section !== undefined) {
-  const section = SECTIONS[values.section];
-  if (!section) throw new Error(`no bench section "${values.section}" (${Object.keys(SECTIONS).join(', ')})`);
-  // the section's lines, then its fields as the last line, for the process that started this one
-  console.log(JSON.stringify(await section()));
+  // a child: its section's lines, then its results as the last line
+  const name = values.section;
+  const sport = SPORTS[name];
+  if (sport) console.log(JSON.stringify(sport()));
+  else if (name === OPTIMIZE) console.log(JSON.stringify(await optimizations()));
+  else throw new Error(`no bench section "${name}" (${[...Object.keys(SPORTS), OPTIMIZE].join(', ')})`);
 } else {
+  const processes = Number(values.processes ?? PROCESSES);
+  const only = values.only;
+  if (only !== undefined && !SPORTS[only] && only !== OPTIMIZE)
+    throw new Error(`no bench section "${only}" (${[...Object.keys(SPORTS), OPTIMIZE].join(', ')})`);
   console.log(
-    `| case | simulated s | median wall s | simulated s per wall s | median CPU s | simulated s per CPU s | thesis (ODE, 2004) |`,
+    `| case | simulated s | median wall s | simulated s per wall s | each process's (per wall s) | median CPU s | simulated s per CPU s | thesis (ODE, 2004) |`,
   );
-  console.log(`|---|---|---|---|---|---|---|`);
+  console.log(`|---|---|---|---|---|---|---|---|`);
   const fields: Fields = {};
-  for (const name of Object.keys(SECTIONS)) {
-    // this script again, with the loader it was started with (tsx)
-    const child = spawnSync(process.execPath, [...process.execArgv, process.argv[1], '--section', name], {
-      encoding: 'utf8',
-      stdio: ['ignore', 'pipe', 'inherit'],
-      maxBuffer: 1 << 24,
-    });
-    if (child.status !== 0) throw new Error(`bench section ${name} failed (exit ${child.status})`);
-    const lines = child.stdout.trimEnd().split('\n');
-    const last = lines.pop() ?? '{}';
-    if (lines.length > 0) console.log(lines.join('\n'));
-    Object.assign(fields, JSON.parse(last));
+  for (const sport of Object.keys(SPORTS)) {
+    if (only !== undefined && only !== sport) continue;
+    const byProcess = Array.from({ length: processes }, () => inChild(sport) as CaseRuns[]);
+    Object.assign(fields, report(sport, byProcess));
   }
+  if (only === undefined || only === OPTIMIZE) Object.assign(fields, inChild(OPTIMIZE) as Fields);
   console.log(JSON.stringify(fields));
 }
