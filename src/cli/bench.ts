@@ -23,11 +23,12 @@
  * measured last ran on code shaped by the others' (measured, session 15: the back grab 18.3-20.2
  * simulated s per CPU s alone, 17.1-17.9 after the diver's and the skier's rows). And each sport
  * runs in PROCESSES fresh processes, its rows the median of all their runs beside each process's
- * own: a process settles on one speed and keeps it, and the same code's processes settle on two
- * (session 17, the half-pipe section alone, one after another on the idle machine: 31.2 21.5 30.6
- * 31.5 23.3 31.3; and later 19.7 21.5 29.8 30.2 30.6 19.8 20.0 20.0 20.8 31.1 30.8 21.3), so one
- * process's row was a draw of one of the two. `--only NAME` runs one sport (or `optimize`),
- * `--processes N` sets how many processes; `--section NAME` is the child's own run.
+ * own: the same code's speed moves with the machine's state, which holds for seconds to minutes
+ * (this machine shares its last-level cache with others), and one process's runs, a few seconds,
+ * caught one state (session 17, the half-pipe section alone, one after another on the idle machine:
+ * 31.2 21.5 30.6 31.5 23.3 31.3; and later 19.7 21.5 29.8 30.2 30.6 19.8 20.0 20.0 20.8 31.1 30.8
+ * 21.3). `--only NAME` runs one sport (or `optimize`), `--processes N` sets how many processes;
+ * `--section NAME` is the child's own run.
  */
 import { settingOf } from '../sports';
 import { readFileSync } from 'node:fs';
