@@ -48,7 +48,9 @@ export interface Landmarks {
 
 /** The fixed cameras of a sport's view; each frames the box of the motion for an environment. */
 export interface CameraFraming {
+  /** the view's framing (src/view/cameraFraming.ts) */
   readonly id: 'side' | 'front' | 'follow' | 'orbit';
+  /** the camera's button, in the sport's words (the half-pipe's front camera stands on the deck) */
   readonly label: string;
 }
 

@@ -80,10 +80,9 @@ export function SceneView({ minimal = false }: { minimal?: boolean }) {
             type="button"
             className="toggle"
             aria-pressed={camera === c.id}
-            title={c.label}
             onClick={() => driver.store.setState({ camera: c.id })}
           >
-            {c.id}
+            {c.label}
           </button>
         ))}
       </div>

@@ -74,7 +74,7 @@ describe('freestyle aerial skiing in a browser', () => {
     expect(await pad(page, 'start big').getAttribute('aria-disabled')).toBe('true');
     // the skier's cameras, and the skier's words in the HUD before the start
     const cameras = page.getByRole('group', { name: 'camera' }).getByRole('button');
-    expect(await cameras.allTextContents()).toEqual(AERIALS.cameras.map((c) => c.id));
+    expect(await cameras.allTextContents()).toEqual(AERIALS.cameras.map((c) => c.label));
     expect(await hud(page, 'phase')).toBe('on the in-run');
 
     // the start begins the jump (paused in the page as soon as it runs); the test hook steps to

@@ -117,6 +117,12 @@ describe('the playground in a browser', () => {
       environment: { pipe: 'thesis' },
     });
     expect(await page.locator('.pads .pad').count()).toBe(HALFPIPE.actions.length);
+    // the cameras in the sport's words: the front one stands on the deck
+    expect(await page.getByRole('group', { name: 'camera' }).getByRole('button').allTextContents()).toEqual([
+      'side',
+      'follow',
+      'deck',
+    ]);
     const halfpipeLabel = (id: string) => HALFPIPE.actions.find((a) => a.id === id)!.label;
     await page.evaluate(() => {
       const w = window as unknown as { started?: Promise<void> };

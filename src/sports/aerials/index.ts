@@ -108,9 +108,9 @@ export const AERIALS: SportDefinition<AerialsEnvironment, AerialsActionId> = {
     toleranceText: squaredDegreesText(FIVE_DEGREES),
   },
   cameras: [
-    { id: 'side', label: 'Side' },
-    { id: 'follow', label: 'Follow' },
-    { id: 'front', label: 'Front' },
+    { id: 'side', label: 'side' },
+    { id: 'follow', label: 'follow' },
+    { id: 'front', label: 'front' },
   ],
   gallery: {
     dir: 'public/motions/aerials',

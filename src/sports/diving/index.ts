@@ -103,10 +103,10 @@ export const DIVING: SportDefinition<DivingEnvironment, DivingActionId> = {
     toleranceText: squaredDegreesText(FIVE_DEGREES),
   },
   cameras: [
-    { id: 'side', label: 'Side' },
-    { id: 'front', label: 'Front' },
-    { id: 'follow', label: 'Follow' },
-    { id: 'orbit', label: 'Orbit' },
+    { id: 'side', label: 'side' },
+    { id: 'front', label: 'front' },
+    { id: 'follow', label: 'follow' },
+    { id: 'orbit', label: 'orbit' },
   ],
   gallery: {
     dir: 'public/motions/diving',

@@ -102,9 +102,9 @@ export const HALFPIPE: SportDefinition<HalfpipeEnvironment, HalfpipeActionId> = 
     toleranceText: squaredDegreesText(FIVE_DEGREES),
   },
   cameras: [
-    { id: 'side', label: 'Side' },
-    { id: 'follow', label: 'Follow' },
-    { id: 'front', label: 'Deck' },
+    { id: 'side', label: 'side' },
+    { id: 'follow', label: 'follow' },
+    { id: 'front', label: 'deck' },
   ],
   gallery: {
     dir: 'public/motions/halfpipe',

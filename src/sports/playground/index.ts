@@ -78,10 +78,10 @@ export const PLAYGROUND: SportDefinition<PlaygroundEnvironment, PlaygroundAction
     toleranceText: '(0.1 m)²',
   },
   cameras: [
-    { id: 'side', label: 'Side' },
-    { id: 'front', label: 'Front' },
-    { id: 'follow', label: 'Follow' },
-    { id: 'orbit', label: 'Orbit' },
+    { id: 'side', label: 'side' },
+    { id: 'front', label: 'front' },
+    { id: 'follow', label: 'follow' },
+    { id: 'orbit', label: 'orbit' },
   ],
   gallery: {
     dir: 'public/motions/playground',

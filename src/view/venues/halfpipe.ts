@@ -1,7 +1,8 @@
 /**
  * The half-pipe on the view's seam (./venue.ts): the pipe's snow drawn from the physics' own section
  * (src/sports/halfpipe/pipe.ts buildPipe: floor, transitions, the vertical at each lip, the decks),
- * extruded down its length and inclined as the physics inclines it, the hillside beyond the decks,
+ * extruded down its length (and on above its top, and a finish area below its end, where only the
+ * cameras go) and inclined as the physics inclines it, the hillside beyond the decks,
  * a blue line along each lip (the coping riders read), snow spray where the rider comes back into
  * the pipe, and cameras framed for it: from up the pipe along its length, following the rider,
  * and from the left deck across the pipe.
@@ -34,6 +35,14 @@ const ARC_STEP = 0.15;
 /** m: the hillside beyond each deck, and how far under the deck it lies */
 const HILL_WIDTH = 60;
 const HILL_DROP = 0.3;
+/**
+ * m: the pipe drawn on above its top (the physics' pipe starts at 0 along it, and the rider at
+ * START_PLACE's 5 m, going down: no rider reaches above it), where the side camera stands 20-30 m
+ * up the pipe from the rider at the start and saw the section's open end; and the finish area
+ * drawn below its end, where the far end showed as a hole in the snow
+ */
+const UPHILL = 60;
+const RUN_OUT = 100;
 /** m: the lip line's width along the wall, and its lift off the snow */
 const LIP_LINE = 0.12;
 const LINE_LIFT = 0.02;
@@ -66,12 +75,19 @@ function sectionPoints(pipe: HalfPipe): [number, number][] {
   return out;
 }
 
-/** A strip of snow along the pipe's length through the section points (world x = -s). */
-function strip(points: readonly (readonly [number, number])[], length: number, material: Material): Mesh {
+/**
+ * A strip of snow along the pipe's length, m from `from` to `to` along it, through the section
+ * points (world x = -s).
+ */
+function strip(
+  points: readonly (readonly [number, number])[],
+  [from, to]: readonly [number, number],
+  material: Material,
+): Mesh {
   const position = new Float32Array(points.length * 2 * 3);
   const index: number[] = [];
   points.forEach(([s, y], i) => {
-    position.set([-s, y, 0, -s, y, length], i * 6);
+    position.set([-s, y, from, -s, y, to], i * 6);
     if (i > 0) {
       const a = 2 * (i - 1);
       // anticlockwise seen from above the snow: its face is its top
@@ -103,15 +119,17 @@ function createPipe(initial: HalfpipeEnvironment): VenueScenery<HalfpipeEnvironm
     const points = sectionPoints(pipe);
     const edge = points[points.length - 1][0];
     const deck = pipe.lipHeight - HILL_DROP;
+    // drawn from UPHILL above the pipe's top, where the cameras stand at the start, to its end
+    const drawn: [number, number] = [-UPHILL, spec.length];
     const group = new Group();
     group.add(
-      strip(points, spec.length, snow),
+      strip(points, drawn, snow),
       strip(
         [
           [-edge - HILL_WIDTH, deck - HILL_WIDTH * 0.2],
           [-edge, deck],
         ],
-        spec.length,
+        drawn,
         hill,
       ),
       strip(
@@ -119,7 +137,16 @@ function createPipe(initial: HalfpipeEnvironment): VenueScenery<HalfpipeEnvironm
           [edge, deck],
           [edge + HILL_WIDTH, deck - HILL_WIDTH * 0.2],
         ],
-        spec.length,
+        drawn,
+        hill,
+      ),
+      // the finish area below the pipe's end, level with its floor
+      strip(
+        [
+          [-edge - HILL_WIDTH, 0],
+          [edge + HILL_WIDTH, 0],
+        ],
+        [spec.length, spec.length + RUN_OUT],
         hill,
       ),
       // a line on each deck along the lip
@@ -129,7 +156,7 @@ function createPipe(initial: HalfpipeEnvironment): VenueScenery<HalfpipeEnvironm
             [side < 0 ? -pipe.lip - LIP_LINE : pipe.lip, pipe.lipHeight + LINE_LIFT],
             [side < 0 ? -pipe.lip : pipe.lip + LIP_LINE, pipe.lipHeight + LINE_LIFT],
           ],
-          spec.length,
+          drawn,
           line,
         ),
       ),
