@@ -210,7 +210,20 @@ describe('the playground in a browser', () => {
       /^left hand on the heel edge, held 0\.\d\d s$/,
     );
     expect(await grabCard.getByTestId('landing-verdict').getAttribute('data-landed')).toBe('true');
-    await fresh.page.close();
     lap('half-pipe back 360 with grab imported');
+
+    // the gallery's rows: each trick's code within its column, not over the name (back-360-grab
+    // ran into it), and no DD, which half-pipe judging does not give
+    await fresh.page.getByRole('button', { name: 'Gallery' }).click();
+    const rows = fresh.page.locator('.gallery-row');
+    await expect.poll(() => rows.count()).toBe(5);
+    for (const row of await rows.all()) {
+      const code = await row
+        .locator('.gallery-code')
+        .evaluate((el) => ({ text: el.textContent, content: el.scrollWidth, column: el.clientWidth }));
+      expect(code.content, code.text!).toBeLessThanOrEqual(code.column);
+      expect(await row.locator('.gallery-facts').textContent()).not.toContain('DD');
+    }
+    await fresh.page.close();
   }, 180_000);
 });

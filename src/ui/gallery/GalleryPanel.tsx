@@ -21,7 +21,7 @@ const BASE = import.meta.env.BASE_URL;
 /** Everything a row says, for its accessible name. */
 const rowLabel = (e: GalleryEntryBase, view: GalleryView) => {
   const badge = view.badge(e);
-  return [`${e.code} ${e.name}`, ...view.facts(e)]
+  return [`${e.code} ${e.name}`, ...(view.dd ? [view.dd(e)] : []), ...view.facts(e)]
     .concat(badge ? [badge] : [])
     .concat(view.notes(e).map((n) => n.text))
     .join(', ');
@@ -73,7 +73,8 @@ function GalleryRow({
   cell: number;
   onPick: (entry: GalleryEntryBase) => void;
 }) {
-  const [dd, ...facts] = view.facts(entry);
+  const dd = view.dd?.(entry);
+  const facts = view.facts(entry);
   const badge = view.badge(entry);
   return (
     <li className={entry.bad ? 'gallery-row gallery-bad' : 'gallery-row'} data-code={entry.code}>
@@ -92,12 +93,15 @@ function GalleryRow({
         <span className="gallery-code">{entry.code}</span>
         <span className="gallery-name">{entry.name}</span>
         <span className="gallery-facts">
-          <span className="gallery-dd">{dd}</span>
-          {facts.map((fact) => (
+          {dd !== undefined && <span className="gallery-dd">{dd}</span>}
+          {facts.map((fact, i) => (
             // the space outside the span: the facts wrap between one another, never inside one
             <Fragment key={fact}>
-              {' '}
-              <span className="gallery-fact">· {fact}</span>
+              {dd !== undefined || i > 0 ? ' ' : ''}
+              <span className="gallery-fact">
+                {dd !== undefined || i > 0 ? '· ' : ''}
+                {fact}
+              </span>
             </Fragment>
           ))}
         </span>

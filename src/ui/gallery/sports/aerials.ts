@@ -58,8 +58,8 @@ export const AERIALS_GALLERY_VIEW: GalleryView<AerialsGalleryEntry> = {
       return `${numbers.join(', ')} must be numbers or null`;
     return null;
   },
+  dd: ddWords,
   facts: (e) => [
-    ddWords(e),
     `${e.kicker} kicker`,
     outcomeWords(e),
     or(e.airTime, (s) => `air ${s.toFixed(2)} s`, 'no flight'),

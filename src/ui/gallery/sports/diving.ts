@@ -38,7 +38,7 @@ const notYet = (d: DivingGalleryEntry) =>
   `this motion now simulates as ${d.recognized ?? 'no dive number'}: it has not yet been re-authored for takeoffs from the feet`;
 
 export const DIVING_GALLERY_VIEW: GalleryView<DivingGalleryEntry> = {
-  title: "the thesis's platform dives",
+  title: 'the thesis’s platform dives',
   check: (e) => {
     if (typeof e.platform !== 'number') return 'no platform';
     if (!(e.bad === null || e.bad === 'entry' || e.bad === 'takeoff')) return 'bad "bad"';
@@ -50,12 +50,8 @@ export const DIVING_GALLERY_VIEW: GalleryView<DivingGalleryEntry> = {
     if (!nullableString(e.takeoff)) return 'bad takeoff';
     return null;
   },
-  facts: (d) => [
-    ddText(d.dd, (dd) => dd.toFixed(1)),
-    `${d.platform} m`,
-    riseText(d.rise),
-    angleText(d.entryAngle),
-  ],
+  dd: (d) => ddText(d.dd, (dd) => dd.toFixed(1)),
+  facts: (d) => [`${d.platform} m`, riseText(d.rise), angleText(d.entryAngle)],
   badge: (d) => (d.bad ? `bad ${d.bad}` : null),
   notes: (d) =>
     [

@@ -35,7 +35,6 @@ export const HALFPIPE_GALLERY_VIEW: GalleryView<HalfpipeGalleryEntry> = {
     return null;
   },
   facts: (e) => [
-    'DD –',
     e.spin === null ? 'no air' : `spin ${Math.abs(e.spin)}°${e.direction ? ` ${e.direction}` : ''}`,
     e.grab === null ? 'no grab' : `grab: ${e.grab}`,
     e.amplitude === null ? '' : `${e.amplitude.toFixed(2)} m above the lip`,

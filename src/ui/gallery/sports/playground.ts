@@ -35,7 +35,6 @@ export const PLAYGROUND_GALLERY_VIEW: GalleryView<PlaygroundGalleryEntry> = {
     return null;
   },
   facts: (e) => [
-    'DD –',
     `${e.distance.toFixed(1)} m walked`,
     `turned ${Math.round(Math.abs(e.turned))}°${e.turned === 0 ? '' : e.turned > 0 ? ' left' : ' right'}`,
     `top speed ${e.topSpeed.toFixed(2)} m/s`,

@@ -16,7 +16,9 @@ export interface GalleryView<E extends GalleryEntryBase = GalleryEntryBase> {
   readonly title: string;
   /** the check of the sport's own fields in the fetched manifest */
   readonly check: EntryCheck;
-  /** the row's facts after its code and name, in order (the first is its DD) */
+  /** the row's degree of difficulty, first of its facts, where the sport's judges give one */
+  readonly dd?: (e: E) => string;
+  /** the row's facts after its code, name and DD, in order */
   readonly facts: (e: E) => readonly string[];
   /** the row's badge ("bad entry"), or null */
   readonly badge: (e: E) => string | null;
