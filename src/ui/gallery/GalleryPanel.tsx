@@ -94,16 +94,19 @@ function GalleryRow({
         <span className="gallery-name">{entry.name}</span>
         <span className="gallery-facts">
           {dd !== undefined && <span className="gallery-dd">{dd}</span>}
-          {facts.map((fact, i) => (
+          {facts.map((fact, i) => {
+            const after = dd !== undefined || i > 0;
             // the space outside the span: the facts wrap between one another, never inside one
-            <Fragment key={fact}>
-              {dd !== undefined || i > 0 ? ' ' : ''}
-              <span className="gallery-fact">
-                {dd !== undefined || i > 0 ? '· ' : ''}
-                {fact}
-              </span>
-            </Fragment>
-          ))}
+            return (
+              <Fragment key={fact}>
+                {after && ' '}
+                <span className="gallery-fact">
+                  {after && '· '}
+                  {fact}
+                </span>
+              </Fragment>
+            );
+          })}
         </span>
         {badge && <span className="gallery-badge">{badge}</span>}
       </button>
