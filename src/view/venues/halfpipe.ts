@@ -37,9 +37,9 @@ const HILL_WIDTH = 60;
 const HILL_DROP = 0.3;
 /**
  * m: the pipe drawn on above its top (the physics' pipe starts at 0 along it, and the rider at
- * START_PLACE's 5 m, going down: no rider reaches above it), where the side camera stands 20-30 m
- * up the pipe from the rider at the start and saw the section's open end; and the finish area
- * drawn below its end, where the far end showed as a hole in the snow
+ * START_PLACE's 5 m, going down: no rider reaches above it), where the side camera stands at the
+ * start, some 11 m above the top at 16:9 (tests/view/halfpipeVenue.test.ts), and saw the section's
+ * open end; and the finish area drawn below its end, where the far end showed as a hole in the snow
  */
 const UPHILL = 60;
 const RUN_OUT = 100;
