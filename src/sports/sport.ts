@@ -50,7 +50,7 @@ export interface Landmarks {
 export interface CameraFraming {
   /** the view's framing (src/view/cameraFraming.ts) */
   readonly id: 'side' | 'front' | 'follow' | 'orbit';
-  /** the camera's button, in the sport's words (the half-pipe's front camera stands on the deck) */
+  /** the camera's button, in the sport's words (where its venue puts that camera) */
   readonly label: string;
 }
 
