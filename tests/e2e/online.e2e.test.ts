@@ -253,6 +253,9 @@ describe('the online mode in a browser', () => {
     expect(await readout.getByTestId('readout-speed').textContent()).toMatch(/^\d+\.\d\d m\/s$/);
     expect(await readout.textContent()).toContain('L = I ω stays constant');
     await page.evaluate(() => window.__ap!.refiner.seek(0.5));
+    // the plot's number read once its cursor is at the new time (read at once, it could still be
+    // the last time's: the readout then waited for a number it had already left)
+    await expect.poll(() => page.getByTestId('plot-cursor-inertia').getAttribute('data-time')).toBe('0.500');
     await expect
       .poll(() => readout.getByTestId('readout-inertia').textContent())
       .toBe(await page.getByTestId('plot-value-inertia').textContent());
